@@ -13,6 +13,10 @@
 
   <modules>
     <module>config</module>
+    <module>gltf</module>
+    <module>tracking</module>
+    <module>scene</module>
+    <module>gis</module>
     <module>app</module>
   </modules>
 

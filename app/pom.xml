@@ -13,6 +13,9 @@
 
   <dependencies>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-config</artifactId></dependency>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-tracking</artifactId></dependency>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-scene</artifactId></dependency>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-gis</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>ch.qos.logback</groupId><artifactId>logback-classic</artifactId></dependency>

@@ -1,0 +1,23 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<project xmlns="http://maven.apache.org/POM/4.0.0"
+         xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+         xsi:schemaLocation="http://maven.apache.org/POM/4.0.0 https://maven.apache.org/xsd/maven-4.0.0.xsd">
+  <modelVersion>4.0.0</modelVersion>
+  <parent>
+    <groupId>org.indoorar</groupId>
+    <artifactId>indoorar-parent</artifactId>
+    <version>0.1.0-SNAPSHOT</version>
+  </parent>
+  <artifactId>indoorar-gis</artifactId>
+  <name>IndoorAR GIS: building layers, CRS, extrusion, 2D maps, track layers</name>
+
+  <dependencies>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-gltf</artifactId></dependency>
+    <dependency><groupId>org.locationtech.jts</groupId><artifactId>jts-core</artifactId></dependency>
+    <dependency><groupId>org.locationtech.jts.io</groupId><artifactId>jts-io-common</artifactId></dependency>
+    <dependency><groupId>org.locationtech.proj4j</groupId><artifactId>proj4j</artifactId></dependency>
+    <dependency><groupId>org.locationtech.proj4j</groupId><artifactId>proj4j-epsg</artifactId></dependency>
+    <dependency><groupId>mil.nga.geopackage</groupId><artifactId>geopackage</artifactId></dependency>
+    <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
+  </dependencies>
+</project>
