@@ -20,6 +20,7 @@ import picocli.CommandLine.Command;
         subcommands = {
                 LibraryCommand.class,
                 ConfigureCommand.class,
+                org.indoorar.app.cli.bench.BenchCommand.class,
                 CommandLine.HelpCommand.class,
         })
 public final class IndoorArCli implements Runnable {

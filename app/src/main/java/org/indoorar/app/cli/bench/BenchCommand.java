@@ -1,0 +1,11 @@
+package org.indoorar.app.cli.bench;
+
+import picocli.CommandLine.Command;
+
+/** {@code indoorar bench}: benchmarks that print their figures. */
+@Command(name = "bench", mixinStandardHelpOptions = true,
+        description = "Run a benchmark and print its figures (times, accuracy, memory).",
+        subcommands = {
+        })
+public final class BenchCommand {
+}
