@@ -63,14 +63,24 @@ public record MarkerEntry(int markerId, String linkId, String caption, double si
         if (up.length() < 1e-9) {
             throw new IllegalArgumentException("UpDirection is zero");
         }
-        normal = normal.normalized();
+        normal = unit(normal);
         double angle = Math.toDegrees(up.angle(normal));
         if (angle < MIN_UP_NORMAL_ANGLE_DEG || angle > 180 - MIN_UP_NORMAL_ANGLE_DEG) {
             throw new IllegalArgumentException(String.format(java.util.Locale.ROOT,
                     "UpDirection is %.1f degrees from the NormalVector; it must be at least %.0f degrees away",
                     Math.min(angle, 180 - angle), MIN_UP_NORMAL_ANGLE_DEG));
         }
-        up = up.minus(normal.times(up.dot(normal))).normalized();
+        double along = up.dot(normal);
+        up = Math.abs(along) < 1e-15 ? unit(up) : unit(up.minus(normal.times(along)));
+    }
+
+    /**
+     * The unit vector along v; a vector already of unit length (to rounding) is kept as it is, so
+     * that load, save and load again give the very same numbers.
+     */
+    private static Vec3 unit(Vec3 v) {
+        double len2 = v.dot(v);
+        return Math.abs(len2 - 1) < 1e-14 ? v : v.normalized();
     }
 
     private static void requireFinite(String what, Vec3 v) {
