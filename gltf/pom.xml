@@ -13,5 +13,9 @@
 
   <dependencies>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
+    <!-- tests only: read the written files back with jME's own glTF loader -->
+    <dependency><groupId>org.jmonkeyengine</groupId><artifactId>jme3-core</artifactId><scope>test</scope></dependency>
+    <dependency><groupId>org.jmonkeyengine</groupId><artifactId>jme3-desktop</artifactId><scope>test</scope></dependency>
+    <dependency><groupId>org.jmonkeyengine</groupId><artifactId>jme3-plugins</artifactId><scope>test</scope></dependency>
   </dependencies>
 </project>

@@ -1,0 +1,226 @@
+package org.indoorar.gltf;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.assertj.core.api.Assertions.within;
+
+import com.jme3.asset.AssetManager;
+import com.jme3.asset.DesktopAssetManager;
+import com.jme3.asset.plugins.FileLocator;
+import com.jme3.light.Light;
+import com.jme3.material.MatParamTexture;
+import com.jme3.math.ColorRGBA;
+import com.jme3.math.Vector3f;
+import com.jme3.scene.Geometry;
+import com.jme3.scene.Mesh.Mode;
+import com.jme3.scene.Spatial;
+import com.jme3.scene.VertexBuffer;
+import com.jme3.scene.plugins.gltf.GltfModelKey;
+import com.jme3.scene.plugins.gltf.UserDataLoader;
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.FloatBuffer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class GltfBuilderTest {
+
+    @TempDir
+    Path dir;
+
+    /** A unit quad in the x-y plane facing +z: 4 vertices, 2 triangles. */
+    private static Primitive quad(int material, float z) {
+        float[] pos = {0, 0, z, 1, 0, z, 1, 1, z, 0, 1, z};
+        float[] nrm = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+        float[] uv = {0, 1, 1, 1, 1, 0, 0, 0};
+        return new Primitive(PrimitiveMode.TRIANGLES, pos, nrm, uv, null, new int[] {0, 1, 2, 0, 2, 3}, material);
+    }
+
+    private static byte[] png(int rgb) throws IOException {
+        BufferedImage img = new BufferedImage(4, 4, BufferedImage.TYPE_INT_RGB);
+        for (int y = 0; y < 4; y++) {
+            for (int x = 0; x < 4; x++) {
+                img.setRGB(x, y, rgb);
+            }
+        }
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        ImageIO.write(img, "png", out);
+        return out.toByteArray();
+    }
+
+    private Spatial load(Path file) {
+        AssetManager am = new DesktopAssetManager(true);
+        am.registerLocator(file.getParent().toString(), FileLocator.class);
+        GltfModelKey key = new GltfModelKey(file.getFileName().toString());
+        key.setExtrasLoader(new UserDataLoader());
+        return am.loadModel(key);
+    }
+
+    private static List<Spatial> named(Spatial root, String name) {
+        List<Spatial> out = new ArrayList<>();
+        root.depthFirstTraversal(s -> {
+            if (name.equals(s.getName())) {
+                out.add(s);
+            }
+        });
+        return out;
+    }
+
+    @Test
+    void roundTripThroughJmeLoader() throws IOException {
+        GltfBuilder b = new GltfBuilder().origin(new Origin(297_123.456, 5_039_511.305, 31.25, "EPSG:32188"));
+        int red = b.addMaterial(Material.opaque("red", 1, 0, 0));
+        byte[] image = png(0x00ff00);
+        int textured = b.addMaterial(Material.opaque("tex", 1, 1, 1)
+                .withTexture(new Texture(image, Texture.sniffMimeType(image), true, true,
+                        new Texture.TextureTransform(0.5f, 0, 0, 2, 2)))
+                .withAlpha(0.5f).withDoubleSided(true));
+        int wallMesh = b.addMesh(Mesh.of("wall-mesh", quad(red, 0)));
+        int glassMesh = b.addMesh(Mesh.of("glass-mesh", quad(textured, 0.5f)));
+        float[] line = {0, 0, 0, 10, 0, 0};
+        int lineMesh = b.addMesh(Mesh.of("duct-axis", new Primitive(PrimitiveMode.LINES, line, null, null,
+                new float[] {1, 1, 0, 1, 1, 1, 0, 1}, null, red)));
+        int wall = b.addNode(Node.ofMesh("W-101-N", wallMesh).withExtra("indoorar:elementId", "W-101-N"));
+        int glass = b.addNode(Node.ofMesh("GL-101", glassMesh).withTranslation(2, 0, 0));
+        int duct = b.addNode(Node.ofMesh("D-7", lineMesh));
+        int light = b.addLight(new org.indoorar.gltf.Light("sun", org.indoorar.gltf.Light.Type.DIRECTIONAL,
+                new float[] {1, 1, 1}, 3, 0, 0, 0));
+        int lamp = b.addNode(Node.group("lamp", List.of()).withLight(light).withRotation(-0.7071068, 0, 0, 0.7071068));
+        b.addNode(Node.group("Room-101", List.of(wall, glass, duct, lamp)).withScale(1, 1, 1));
+        Path file = dir.resolve("floor.glb");
+        b.write(file);
+
+        // Header and JSON: the origin keeps every digit.
+        byte[] bytes = Files.readAllBytes(file);
+        ByteBuffer bb = ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN);
+        assertThat(bb.getInt(0)).isEqualTo(0x46546C67);
+        assertThat(bb.getInt(4)).isEqualTo(2);
+        assertThat(bb.getInt(8)).isEqualTo(bytes.length);
+        assertThat(bytes.length % 4).isZero();
+        int jsonLen = bb.getInt(12);
+        String json = new String(bytes, 20, jsonLen, StandardCharsets.UTF_8);
+        assertThat(json).contains("\"indoorar:origin\":[297123.456,5039511.305,31.25]")
+                .contains("\"indoorar:crs\":\"EPSG:32188\"");
+        GlbFile parsed = GlbFile.read(file);
+        assertThat(parsed.origin()).isEqualTo(new Origin(297_123.456, 5_039_511.305, 31.25, "EPSG:32188"));
+
+        Spatial root = load(file);
+        assertThat(named(root, "Room-101")).hasSize(1);
+        Spatial w = named(root, "W-101-N").get(0);
+        Geometry wg = firstGeometry(w);
+        assertThat(wg.getMesh().getVertexCount()).isEqualTo(4);
+        assertThat(wg.getMesh().getTriangleCount()).isEqualTo(2);
+        FloatBuffer pos = (FloatBuffer) wg.getMesh().getBuffer(VertexBuffer.Type.Position).getData();
+        assertThat(pos.get(6)).isEqualTo(1f);
+        assertThat(pos.get(7)).isEqualTo(1f);
+        ColorRGBA c = (ColorRGBA) wg.getMaterial().getParam("BaseColor").getValue();
+        assertThat(c.r).isCloseTo(1f, within(1e-6f));
+        assertThat(c.g).isCloseTo(0f, within(1e-6f));
+        assertThat((String) w.getUserData("indoorar:elementId")).isEqualTo("W-101-N");
+
+        Spatial g = named(root, "GL-101").get(0);
+        assertThat(g.getWorldTranslation()).isEqualTo(new Vector3f(2, 0, 0));
+        Geometry gg = firstGeometry(g);
+        MatParamTexture tex = (MatParamTexture) gg.getMaterial().getParam("BaseColorMap");
+        assertThat(tex).isNotNull();
+        assertThat(tex.getTextureValue().getImage().getWidth()).isEqualTo(4);
+        ColorRGBA gc = (ColorRGBA) gg.getMaterial().getParam("BaseColor").getValue();
+        assertThat(gc.a).isCloseTo(0.5f, within(1e-6f));
+        assertThat(gg.getQueueBucket()).isEqualTo(com.jme3.renderer.queue.RenderQueue.Bucket.Transparent);
+
+        Geometry dg = firstGeometry(named(root, "D-7").get(0));
+        assertThat(dg.getMesh().getMode()).isEqualTo(Mode.Lines);
+        assertThat(dg.getMesh().getBuffer(VertexBuffer.Type.Color)).isNotNull();
+
+        List<Light> lights = new ArrayList<>();
+        root.depthFirstTraversal(s -> s.getLocalLightList().forEach(lights::add));
+        assertThat(lights).hasSize(1);
+        assertThat(lights.get(0).getType()).isEqualTo(Light.Type.Directional);
+    }
+
+    private static Geometry firstGeometry(Spatial s) {
+        Geometry[] out = new Geometry[1];
+        s.depthFirstTraversal(x -> {
+            if (out[0] == null && x instanceof Geometry geo) {
+                out[0] = geo;
+            }
+        });
+        assertThat(out[0]).as("geometry under " + s.getName()).isNotNull();
+        return out[0];
+    }
+
+    @Test
+    void largeIndexedMeshUsesIntIndicesAndLoads() throws IOException {
+        int n = 70_000; // more than 65535 vertices
+        float[] pos = new float[n * 3];
+        for (int i = 0; i < n; i++) {
+            pos[i * 3] = i % 300;
+            pos[i * 3 + 1] = i / 300;
+            pos[i * 3 + 2] = (i % 7) * 0.25f;
+        }
+        int[] idx = new int[(n - 2) * 3];
+        for (int i = 0; i < n - 2; i++) {
+            idx[i * 3] = i;
+            idx[i * 3 + 1] = i + 1;
+            idx[i * 3 + 2] = i + 2;
+        }
+        GltfBuilder b = new GltfBuilder();
+        int m = b.addMesh(Mesh.of("big", Primitive.triangles(pos, null, idx, -1)));
+        b.addNode(Node.ofMesh("big", m));
+        Path file = dir.resolve("big.glb");
+        b.write(file);
+        Geometry g = firstGeometry(load(file));
+        assertThat(g.getMesh().getVertexCount()).isEqualTo(n);
+        assertThat(g.getMesh().getTriangleCount()).isEqualTo(n - 2);
+        assertThat(g.getMesh().getBound().getCenter().x).isCloseTo(149.5f, within(1e-3f));
+        GlbFile parsed = GlbFile.read(file);
+        assertThat(parsed.triangleCount()).isEqualTo(n - 2);
+        assertThat(parsed.namedNodes()).containsExactly("big");
+    }
+
+    @Test
+    void failedWriteKeepsThePreviousFile() throws IOException {
+        Path file = dir.resolve("keep.glb");
+        Files.writeString(file, "previous");
+        GltfBuilder b = new GltfBuilder();
+        int a = b.addNode(Node.group("a", List.of()));
+        b.addNode(Node.group("b", List.of(a)));
+        b.addNode(Node.group("c", List.of(a))); // a has two parents
+        assertThatThrownBy(() -> b.write(file)).isInstanceOf(IllegalStateException.class)
+                .hasMessageContaining("two parents");
+        assertThat(Files.readString(file)).isEqualTo("previous");
+        try (var files = Files.list(dir)) {
+            assertThat(files.map(p -> p.getFileName().toString())).containsExactly("keep.glb");
+        }
+    }
+
+    @Test
+    void rejectsBadInput() {
+        assertThatThrownBy(() -> new Primitive(PrimitiveMode.TRIANGLES, new float[] {0, 0, 0, 1, 1, 1}, null,
+                null, null, new int[] {0, 1, 2}, -1)).hasMessageContaining("out of range");
+        assertThatThrownBy(() -> new Primitive(PrimitiveMode.POINTS, new float[] {0, 0, Float.NaN}, null,
+                null, null, null, -1)).hasMessageContaining("non-finite");
+        assertThatThrownBy(() -> new Origin(Double.NaN, 0, 0, null)).isInstanceOf(IllegalArgumentException.class);
+        GltfBuilder b = new GltfBuilder();
+        b.addNode(Node.ofMesh("x", 3));
+        assertThatThrownBy(() -> b.writeTo(java.nio.channels.Channels.newChannel(new ByteArrayOutputStream())))
+                .hasMessageContaining("no mesh 3");
+    }
+
+    @Test
+    void jsonWriterEscapesAndKeepsDoubles() {
+        assertThat(Json.write(Map.of("k", "a\"b\\\n\u0001"))).isEqualTo("{\"k\":\"a\\\"b\\\\\\n\\u0001\"}");
+        assertThat(Json.write(List.of(5_039_511.305, 1.0, 0.1f, 3))).isEqualTo("[5039511.305,1,0.1,3]");
+        assertThat(Double.parseDouble(Json.write(0.1 + 0.2))).isEqualTo(0.1 + 0.2);
+    }
+}
