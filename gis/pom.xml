@@ -17,7 +17,15 @@
     <dependency><groupId>org.locationtech.jts.io</groupId><artifactId>jts-io-common</artifactId></dependency>
     <dependency><groupId>org.locationtech.proj4j</groupId><artifactId>proj4j</artifactId></dependency>
     <dependency><groupId>org.locationtech.proj4j</groupId><artifactId>proj4j-epsg</artifactId></dependency>
-    <dependency><groupId>mil.nga.geopackage</groupId><artifactId>geopackage</artifactId></dependency>
+    <dependency><groupId>mil.nga.geopackage</groupId><artifactId>geopackage</artifactId>
+      <exclusions>
+        <!-- geopackage ships a no-op SLF4J binding; the app chooses the binding (Logback). -->
+        <exclusion><groupId>org.slf4j</groupId><artifactId>slf4j-nop</artifactId></exclusion>
+      </exclusions>
+    </dependency>
+    <!-- Already on the class path through geopackage (sf-geojson); declared because the GeoJSON
+         reader uses its streaming parser directly (line and column in error messages). -->
+    <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId><version>2.17.0</version></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
   </dependencies>
 </project>
