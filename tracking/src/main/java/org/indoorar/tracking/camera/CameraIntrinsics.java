@@ -38,6 +38,70 @@ public record CameraIntrinsics(int width, int height, double fx, double fy, doub
         return distortion.clone();
     }
 
+    /** How far two aspect ratios may differ (relative) and still count as the same: 1%. */
+    public static final double ASPECT_TOLERANCE = 0.01;
+
+    /** Whether an image of {@code w} x {@code h} pixels has this camera's aspect ratio (within {@link #ASPECT_TOLERANCE}). */
+    public boolean hasAspectOf(int w, int h) {
+        double a = (double) width / height;
+        double b = (double) w / h;
+        return Math.abs(a - b) <= ASPECT_TOLERANCE * a;
+    }
+
+    /**
+     * These intrinsics for the same camera delivering another resolution of the same aspect ratio
+     * (a camera scales its whole sensor image). Focal lengths scale with the size; the principal
+     * point scales about the image's outer edge, which in OpenCV's convention (pixel centres at whole
+     * numbers) lies at -0.5: {@code cx' = (cx + 0.5) * w'/w - 0.5}. Distortion coefficients act on
+     * normalised coordinates and stay as they are.
+     *
+     * @throws IllegalArgumentException when the aspect ratio differs (a cropped mode cannot be rescaled)
+     */
+    public CameraIntrinsics rescaledTo(int newWidth, int newHeight) {
+        if (newWidth <= 0 || newHeight <= 0) {
+            throw new IllegalArgumentException("image size must be positive, got " + newWidth + "x" + newHeight);
+        }
+        if (newWidth == width && newHeight == height) {
+            return this;
+        }
+        if (!hasAspectOf(newWidth, newHeight)) {
+            throw new IllegalArgumentException(String.format(java.util.Locale.ROOT,
+                    "intrinsics calibrated at %dx%d (aspect %.4f) cannot be rescaled to %dx%d (aspect %.4f):"
+                            + " the aspect ratios differ, so the camera crops; calibrate at that resolution",
+                    width, height, (double) width / height, newWidth, newHeight, (double) newWidth / newHeight));
+        }
+        double sx = (double) newWidth / width;
+        double sy = (double) newHeight / height;
+        return new CameraIntrinsics(newWidth, newHeight, fx * sx, fy * sy, (cx + 0.5) * sx - 0.5,
+                (cy + 0.5) * sy - 0.5, distortion);
+    }
+
+    /**
+     * These intrinsics for frames of {@code w} x {@code h}: unchanged when the size matches, rescaled
+     * when only the resolution differs, and a clear error when the aspect ratio differs.
+     *
+     * @param source what delivers the frames, for the message (e.g. "video corridor.avi")
+     */
+    public CameraIntrinsics forFrameSize(int w, int h, String source) {
+        if (w == width && h == height) {
+            return this;
+        }
+        if (!hasAspectOf(w, h)) {
+            throw new IllegalArgumentException("the camera intrinsics are for " + width + "x" + height + " images but "
+                    + source + " has " + w + "x" + h + " frames, of another aspect ratio: use intrinsics calibrated"
+                    + " for this camera mode");
+        }
+        return rescaledTo(w, h);
+    }
+
+    /** Throws a clear error unless the frames of {@code source} are exactly this camera's size. */
+    public void requireFrameSize(int w, int h, String source) {
+        if (w != width || h != height) {
+            throw new IllegalArgumentException("the camera intrinsics are for " + width + "x" + height + " images but "
+                    + source + " has " + w + "x" + h + " frames");
+        }
+    }
+
     /** Horizontal field of view in degrees. */
     public double horizontalFovDeg() {
         return Math.toDegrees(2 * Math.atan(width / (2 * fx)));

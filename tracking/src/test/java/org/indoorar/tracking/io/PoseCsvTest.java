@@ -1,0 +1,105 @@
+package org.indoorar.tracking.io;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.assertj.core.api.Assertions.within;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.indoorar.config.geom.Pose;
+import org.indoorar.config.geom.Quat;
+import org.indoorar.config.geom.Vec3;
+import org.indoorar.tracking.TrackedPose;
+import org.joml.Quaterniond;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class PoseCsvTest {
+
+    @TempDir
+    Path dir;
+
+    private static TrackedPose tracked(int frame, long t, double e, double n, double h, List<Integer> ids) {
+        Quaterniond q = new Quaterniond().rotationXYZ(0.3 + frame, -1.1, 2.0);
+        return new TrackedPose(frame, t, true, new Pose(new Vec3(e, n, h), Quat.of(q)), ids);
+    }
+
+    @Test
+    void roundTripKeepsWorldCoordinatesToTheMicrometre() throws Exception {
+        List<TrackedPose> track = List.of(
+                tracked(0, 0, 299_876.123456, 5_039_511.305127, 31.5, List.of(3)),
+                TrackedPose.untracked(1, 33),
+                tracked(2, 67, 299_876.2, 5_039_511.4, 31.55, List.of(3, 7, 12)));
+        Path f = dir.resolve("poses.csv");
+        PoseCsv.write(f, track);
+        List<String> lines = Files.readAllLines(f);
+        assertThat(lines.get(0)).isEqualTo("frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers");
+        assertThat(lines.get(2)).isEqualTo("1,33,0,,,,,,,,");
+        assertThat(lines.get(3)).endsWith(",3;7;12");
+        List<TrackedPose> back = PoseCsv.read(f);
+        assertThat(back).hasSize(3);
+        for (int i = 0; i < 3; i++) {
+            TrackedPose a = track.get(i);
+            TrackedPose b = back.get(i);
+            assertThat(b.frame()).isEqualTo(a.frame());
+            assertThat(b.timeMs()).isEqualTo(a.timeMs());
+            assertThat(b.tracked()).isEqualTo(a.tracked());
+            assertThat(b.markers()).isEqualTo(a.markers());
+            if (a.tracked()) {
+                assertThat(b.pose().position().x()).isCloseTo(a.pose().position().x(), within(5e-7));
+                assertThat(b.pose().position().y()).isCloseTo(a.pose().position().y(), within(5e-7));
+                assertThat(b.pose().position().z()).isCloseTo(a.pose().position().z(), within(5e-7));
+                assertThat(b.pose().rotation().angleTo(a.pose().rotation())).isLessThan(1e-8);
+            }
+        }
+        assertThat(back.get(0).pose().position().y()).isEqualTo(5_039_511.305127);
+    }
+
+    @Test
+    void aFailedWriteLeavesTheGoodFile() throws Exception {
+        Path f = dir.resolve("poses.csv");
+        PoseCsv.write(f, List.of(TrackedPose.untracked(0, 0)));
+        String good = Files.readString(f);
+        PoseCsvWriter w = new PoseCsvWriter(f);
+        w.write(TrackedPose.untracked(0, 0));
+        w.write(TrackedPose.untracked(1, 10));
+        w.flush();
+        assertThat(Files.readString(f)).isEqualTo(good);
+        w.abort();
+        assertThat(Files.readString(f)).isEqualTo(good);
+        try (var s = Files.list(dir)) {
+            assertThat(s.toList()).containsExactly(f);
+        }
+    }
+
+    private Path csv(String... rows) throws Exception {
+        Path f = dir.resolve("bad.csv");
+        Files.writeString(f, PoseCsv.HEADER + "\n" + String.join("\n", rows) + "\n");
+        return f;
+    }
+
+    @Test
+    void badRowsNameLineAndColumn() throws Exception {
+        String ok = "0,0,1,300000.5,5039511.25,30,1,0,0,0,4";
+        assertThatThrownBy(() -> PoseCsv.read(csv(ok, "1,33,1,300000.5,5039511.25,3O,1,0,0,0,4")))
+                .isInstanceOf(InputFileException.class)
+                .hasMessageEndingWith("bad.csv:3:28: z is not a number: \"3O\"");
+        assertThatThrownBy(() -> PoseCsv.read(csv(ok, "1,33,1,1,2,3,0.9,0,0,0,4")))
+                .isInstanceOf(InputFileException.class).hasMessageContaining("bad.csv:3:").hasMessageContaining("norm 1");
+        assertThatThrownBy(() -> PoseCsv.read(csv(ok, "1,33,0,1,,,,,,,")))
+                .isInstanceOf(InputFileException.class).hasMessageContaining("bad.csv:3:8: an untracked row");
+        assertThatThrownBy(() -> PoseCsv.read(csv(ok, "1,33,1,1,2,3,1,0,0,0")))
+                .isInstanceOf(InputFileException.class).hasMessageContaining("bad.csv:3:1: expected 11 fields");
+        assertThatThrownBy(() -> PoseCsv.read(csv(ok, "0,40,0,,,,,,,,")))
+                .isInstanceOf(InputFileException.class).hasMessageContaining("bad.csv:3:1: frame 0 does not come after");
+        assertThatThrownBy(() -> PoseCsv.read(csv(ok, "1,33,2,,,,,,,,")))
+                .isInstanceOf(InputFileException.class).hasMessageContaining("tracked must be 0 or 1");
+        assertThatThrownBy(() -> PoseCsv.read(csv(ok, "1,33,1,1,2,3,1,0,0,0,4;x")))
+                .isInstanceOf(InputFileException.class).hasMessageContaining("bad.csv:3:").hasMessageContaining("marker id");
+        Path h = dir.resolve("h.csv");
+        Files.writeString(h, "frame,time,tracked\n");
+        assertThatThrownBy(() -> PoseCsv.read(h)).isInstanceOf(InputFileException.class)
+                .hasMessageContaining("h.csv:1:1: the header must be");
+    }
+}
