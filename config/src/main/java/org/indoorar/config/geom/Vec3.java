@@ -12,6 +12,13 @@ import org.joml.Vector3dc;
  */
 public record Vec3(double x, double y, double z) {
 
+    /** Negative zero is stored as zero, so that equal vectors are equal records. */
+    public Vec3 {
+        x += 0.0;
+        y += 0.0;
+        z += 0.0;
+    }
+
     public static final Vec3 ZERO = new Vec3(0, 0, 0);
     public static final Vec3 ONE = new Vec3(1, 1, 1);
     public static final Vec3 UNIT_X = new Vec3(1, 0, 0);
