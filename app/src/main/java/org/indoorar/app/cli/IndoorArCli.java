@@ -18,8 +18,8 @@ import picocli.CommandLine.Command;
         description = {"IndoorAR: indoor video-based augmented reality for facility work.",
                 "Run a tool with --help to see its options."},
         subcommands = {
-                LibraryCommand.class,
-                ConfigureCommand.class,
+                org.indoorar.app.cli.library.LibraryCommand.class,
+                org.indoorar.app.cli.configure.ConfigureCommand.class,
                 org.indoorar.app.cli.bench.BenchCommand.class,
                 CommandLine.HelpCommand.class,
         })
@@ -53,12 +53,12 @@ public final class IndoorArCli implements Runnable {
                                                 CommandLine.ParseResult parseResult) {
         PrintWriter err = cmd.getErr();
         if (ex instanceof UserError) {
-            err.println(cmd.getCommandName() + ": " + ex.getMessage());
+            err.println(cmd.getCommandSpec().qualifiedName() + ": " + ex.getMessage());
             err.flush();
             return ExitCodes.BAD_INPUT;
         }
         LOG.error("internal error in '{}'", cmd.getCommandName(), ex);
-        err.println(cmd.getCommandName() + ": internal error: " + ex
+        err.println(cmd.getCommandSpec().qualifiedName() + ": internal error: " + ex
                 + " (this is a bug; the log above has the details)");
         err.flush();
         return ExitCodes.INTERNAL;
@@ -67,7 +67,7 @@ public final class IndoorArCli implements Runnable {
     private static int handleParameterException(CommandLine.ParameterException ex, String[] args) {
         CommandLine cmd = ex.getCommandLine();
         PrintWriter err = cmd.getErr();
-        err.println(cmd.getCommandName() + ": " + ex.getMessage());
+        err.println(cmd.getCommandSpec().qualifiedName() + ": " + ex.getMessage());
         CommandLine.UnmatchedArgumentException.printSuggestions(ex, err);
         err.println("Try '" + cmd.getCommandSpec().qualifiedName() + " --help' for more information.");
         err.flush();
