@@ -1,0 +1,317 @@
+package org.indoorar.gis.map;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.Path2D;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.Locale;
+import javax.imageio.ImageIO;
+import org.locationtech.jts.geom.CoordinateSequence;
+import org.locationtech.jts.geom.Envelope;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.LineString;
+import org.locationtech.jts.geom.Point;
+import org.locationtech.jts.geom.Polygon;
+
+/**
+ * Draws a {@link MapScene} with Java2D: into any {@link Graphics2D} (a Swing panel's
+ * {@code paintComponent}, or a {@link BufferedImage} headless) or straight to a PNG.
+ *
+ * <p>World coordinates are turned into pixels in double precision, relative to the view's centre,
+ * so large eastings and northings lose nothing; geometries outside the view are skipped.
+ *
+ * <p>Stateless and thread-safe; the Graphics2D passed in is used by one thread at a time as Java2D
+ * requires (Swing: the event thread).
+ */
+public final class MapRenderer {
+
+    private MapRenderer() {
+    }
+
+    /** Draws the scene into {@code g}, covering (0, 0) to the view's size. {@code g}'s state is restored. */
+    public static void render(Graphics2D g0, MapScene scene, MapView view) {
+        Graphics2D g = (Graphics2D) g0.create();
+        try {
+            g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+            g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
+            g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            g.setColor(scene.background());
+            g.fillRect(0, 0, view.width(), view.height());
+            Projector p = new Projector(view);
+            Envelope visible = view.worldBounds();
+            for (MapLayer layer : scene.layers()) {
+                drawLayer(g, layer, p, visible);
+            }
+            drawTrail(g, scene, p);
+            if (scene.user() != null) {
+                drawUser(g, scene.user(), p);
+            }
+            if (scene.scaleBar()) {
+                drawScaleBar(g, view);
+            }
+            if (scene.northArrow()) {
+                drawNorthArrow(g, view);
+            }
+        } finally {
+            g.dispose();
+        }
+    }
+
+    /** The scene drawn into a new RGB image of the view's size. */
+    public static BufferedImage renderImage(MapScene scene, MapView view) {
+        BufferedImage img = new BufferedImage(view.width(), view.height(), BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = img.createGraphics();
+        try {
+            render(g, scene, view);
+        } finally {
+            g.dispose();
+        }
+        return img;
+    }
+
+    /** Writes the image as PNG, atomically (a temporary file in the same folder, then moved over {@code file}). */
+    public static void writePng(BufferedImage img, Path file) throws IOException {
+        Path abs = file.toAbsolutePath();
+        Path dir = abs.getParent();
+        Files.createDirectories(dir);
+        Path tmp = Files.createTempFile(dir, "." + abs.getFileName(), ".tmp");
+        boolean done = false;
+        try {
+            if (!ImageIO.write(img, "png", tmp.toFile())) {
+                throw new IOException("no PNG writer available");
+            }
+            try {
+                Files.move(tmp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+            } catch (AtomicMoveNotSupportedException e) {
+                Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING);
+            }
+            done = true;
+        } finally {
+            if (!done) {
+                Files.deleteIfExists(tmp);
+            }
+        }
+    }
+
+    /** World to pixel, with the trigonometry done once. */
+    static final class Projector {
+        final MapView v;
+        final double c;
+        final double s;
+        final double k;
+        final double hw;
+        final double hh;
+
+        Projector(MapView v) {
+            this.v = v;
+            double r = Math.toRadians(v.rotationDeg());
+            c = Math.cos(r);
+            s = Math.sin(r);
+            k = 1.0 / v.metresPerPixel();
+            hw = v.width() / 2.0;
+            hh = v.height() / 2.0;
+        }
+
+        double sx(double x, double y) {
+            return hw + ((x - v.centreX()) * c - (y - v.centreY()) * s) * k;
+        }
+
+        double sy(double x, double y) {
+            return hh - ((x - v.centreX()) * s + (y - v.centreY()) * c) * k;
+        }
+
+        void append(Path2D.Double path, CoordinateSequence seq, boolean close) {
+            int n = seq.size();
+            for (int i = 0; i < n; i++) {
+                double x = seq.getX(i);
+                double y = seq.getY(i);
+                if (i == 0) {
+                    path.moveTo(sx(x, y), sy(x, y));
+                } else {
+                    path.lineTo(sx(x, y), sy(x, y));
+                }
+            }
+            if (close) {
+                path.closePath();
+            }
+        }
+    }
+
+    private static void drawLayer(Graphics2D g, MapLayer layer, Projector p, Envelope visible) {
+        LayerStyle st = layer.style();
+        BasicStroke stroke = new BasicStroke(st.strokeWidthPx(), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND);
+        g.setStroke(stroke);
+        for (Geometry geom : layer.geometries()) {
+            if (!visible.intersects(geom.getEnvelopeInternal())) {
+                continue;
+            }
+            for (int i = 0; i < geom.getNumGeometries(); i++) {
+                Geometry part = geom.getGeometryN(i);
+                if (part instanceof Polygon poly) {
+                    Path2D.Double path = new Path2D.Double(Path2D.WIND_EVEN_ODD);
+                    p.append(path, poly.getExteriorRing().getCoordinateSequence(), true);
+                    for (int h = 0; h < poly.getNumInteriorRing(); h++) {
+                        p.append(path, poly.getInteriorRingN(h).getCoordinateSequence(), true);
+                    }
+                    if (st.fill() != null) {
+                        g.setColor(st.fill());
+                        g.fill(path);
+                    }
+                    if (st.stroke() != null && st.strokeWidthPx() > 0) {
+                        g.setColor(st.stroke());
+                        g.draw(path);
+                    }
+                } else if (part instanceof LineString line) {
+                    if (st.stroke() != null) {
+                        Path2D.Double path = new Path2D.Double();
+                        p.append(path, line.getCoordinateSequence(), false);
+                        g.setColor(st.stroke());
+                        g.draw(path);
+                    }
+                } else if (part instanceof Point pt && !pt.isEmpty()) {
+                    double r = st.pointRadiusPx();
+                    Ellipse2D.Double dot = new Ellipse2D.Double(p.sx(pt.getX(), pt.getY()) - r,
+                            p.sy(pt.getX(), pt.getY()) - r, 2 * r, 2 * r);
+                    if (st.fill() != null) {
+                        g.setColor(st.fill());
+                        g.fill(dot);
+                    }
+                    if (st.stroke() != null && st.strokeWidthPx() > 0) {
+                        g.setColor(st.stroke());
+                        g.draw(dot);
+                    }
+                } else if (part instanceof org.locationtech.jts.geom.GeometryCollection) {
+                    drawLayer(g, new MapLayer(layer.name(), java.util.List.of(part), st), p, visible);
+                }
+            }
+        }
+    }
+
+    private static void drawTrail(Graphics2D g, MapScene scene, Projector p) {
+        if (scene.trail().isEmpty()) {
+            return;
+        }
+        g.setColor(MapScene.TRAIL);
+        g.setStroke(new BasicStroke(3f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        for (double[] t : scene.trail()) {
+            Path2D.Double path = new Path2D.Double();
+            for (int i = 0; i + 1 < t.length; i += 2) {
+                double x = p.sx(t[i], t[i + 1]);
+                double y = p.sy(t[i], t[i + 1]);
+                if (i == 0) {
+                    path.moveTo(x, y);
+                } else {
+                    path.lineTo(x, y);
+                }
+            }
+            if (t.length == 2) {
+                double x = p.sx(t[0], t[1]);
+                double y = p.sy(t[0], t[1]);
+                g.fill(new Ellipse2D.Double(x - 2.5, y - 2.5, 5, 5));
+            } else {
+                g.draw(path);
+            }
+        }
+    }
+
+    /** A dot with a white ring and, when the heading is known, an arrow pointing along it. */
+    private static void drawUser(Graphics2D g, UserLocation u, Projector p) {
+        double x = p.sx(u.x(), u.y());
+        double y = p.sy(u.x(), u.y());
+        if (Double.isFinite(u.headingDeg())) {
+            double a = Math.toRadians(u.headingDeg() - p.v.rotationDeg());
+            double dx = Math.sin(a);
+            double dy = -Math.cos(a);
+            double len = 22;
+            double w = 9;
+            Path2D.Double arrow = new Path2D.Double();
+            arrow.moveTo(x + dx * len, y + dy * len);
+            arrow.lineTo(x - dy * w, y + dx * w);
+            arrow.lineTo(x + dy * w, y - dx * w);
+            arrow.closePath();
+            g.setColor(MapScene.USER);
+            g.fill(arrow);
+            g.setColor(Color.WHITE);
+            g.setStroke(new BasicStroke(1.5f));
+            g.draw(arrow);
+        }
+        Ellipse2D.Double dot = new Ellipse2D.Double(x - 8, y - 8, 16, 16);
+        g.setColor(MapScene.USER);
+        g.fill(dot);
+        g.setColor(Color.WHITE);
+        g.setStroke(new BasicStroke(2.5f));
+        g.draw(dot);
+    }
+
+    /** A bar of a round length (1, 2 or 5 times a power of ten metres) about a fifth of the width. */
+    static double scaleBarMetres(MapView view) {
+        double target = view.width() / 5.0 * view.metresPerPixel();
+        double pow = Math.pow(10, Math.floor(Math.log10(target)));
+        double best = pow;
+        for (double m : new double[] {1, 2, 5, 10}) {
+            if (m * pow <= target) {
+                best = m * pow;
+            }
+        }
+        return best;
+    }
+
+    private static void drawScaleBar(Graphics2D g, MapView view) {
+        double metres = scaleBarMetres(view);
+        double px = metres / view.metresPerPixel();
+        int x0 = 16;
+        int y0 = view.height() - 18;
+        g.setColor(new Color(255, 255, 255, 200));
+        g.fillRect(x0 - 6, y0 - 24, (int) px + 12, 32);
+        g.setColor(Color.BLACK);
+        g.setStroke(new BasicStroke(2f));
+        g.draw(new java.awt.geom.Line2D.Double(x0, y0, x0 + px, y0));
+        g.draw(new java.awt.geom.Line2D.Double(x0, y0 - 6, x0, y0 + 3));
+        g.draw(new java.awt.geom.Line2D.Double(x0 + px, y0 - 6, x0 + px, y0 + 3));
+        g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 12));
+        String label = metres >= 1000 ? fmt(metres / 1000) + " km" : fmt(metres) + " m";
+        g.drawString(label, x0 + 2, y0 - 9);
+    }
+
+    private static void drawNorthArrow(Graphics2D g, MapView view) {
+        double cx = view.width() - 30;
+        double cy = 38;
+        double a = Math.toRadians(-view.rotationDeg());
+        double dx = Math.sin(a);
+        double dy = -Math.cos(a);
+        double len = 18;
+        double w = 8;
+        g.setColor(new Color(255, 255, 255, 200));
+        g.fill(new Ellipse2D.Double(cx - 26, cy - 26, 52, 52));
+        Path2D.Double north = new Path2D.Double();
+        north.moveTo(cx + dx * len, cy + dy * len);
+        north.lineTo(cx - dy * w, cy + dx * w);
+        north.lineTo(cx + dy * w, cy - dx * w);
+        north.closePath();
+        Path2D.Double south = new Path2D.Double();
+        south.moveTo(cx - dx * len, cy - dy * len);
+        south.lineTo(cx - dy * w, cy + dx * w);
+        south.lineTo(cx + dy * w, cy - dx * w);
+        south.closePath();
+        g.setColor(Color.BLACK);
+        g.fill(north);
+        g.setColor(Color.GRAY);
+        g.fill(south);
+        g.setColor(Color.BLACK);
+        g.setFont(new Font(Font.SANS_SERIF, Font.BOLD, 12));
+        g.drawString("N", (float) (cx + dx * (len + 9) - 4), (float) (cy + dy * (len + 9) + 5));
+    }
+
+    private static String fmt(double v) {
+        return v == Math.rint(v) ? String.valueOf((long) v) : String.format(Locale.ROOT, "%.1f", v);
+    }
+}

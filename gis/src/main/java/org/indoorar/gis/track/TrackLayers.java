@@ -1,0 +1,331 @@
+package org.indoorar.gis.track;
+
+import com.fasterxml.jackson.core.JsonEncoding;
+import com.fasterxml.jackson.core.JsonFactory;
+import com.fasterxml.jackson.core.JsonGenerator;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.Locale;
+import mil.nga.geopackage.BoundingBox;
+import mil.nga.geopackage.GeoPackage;
+import mil.nga.geopackage.GeoPackageManager;
+import mil.nga.geopackage.db.GeoPackageDataType;
+import mil.nga.geopackage.features.columns.GeometryColumns;
+import mil.nga.geopackage.features.user.FeatureColumn;
+import mil.nga.geopackage.features.user.FeatureDao;
+import mil.nga.geopackage.features.user.FeatureRow;
+import mil.nga.geopackage.features.user.FeatureTableMetadata;
+import mil.nga.geopackage.geom.GeoPackageGeometryData;
+import mil.nga.geopackage.srs.SpatialReferenceSystem;
+import mil.nga.sf.GeometryType;
+import org.indoorar.gis.AtomicFiles;
+import org.indoorar.gis.GisDataException;
+import org.indoorar.gis.crs.Crs;
+import org.indoorar.gis.crs.CrsTransform;
+import org.indoorar.gis.layer.Feature;
+import org.indoorar.gis.layer.FeatureLayer;
+import org.indoorar.gis.layer.GeoJsonLayers;
+import org.indoorar.gis.layer.GeoPackageLayers;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Point;
+
+/**
+ * Tracked locations as a GIS point layer, and back: one point per frame with its time, heading,
+ * tracked/lost flag, the markers used and the camera's rotation (so a walk can be replayed).
+ * Lost frames are features without geometry.
+ *
+ * <p>Attributes: {@code frame}, {@code time_ms}, {@code tracked}, {@code heading_deg} (clockwise
+ * from north), {@code markers} (ids separated by {@code ;}), {@code qw, qx, qy, qz} (camera to
+ * world). GeoPackage: table {@code track}, POINT Z in the site CRS. GeoJSON: RFC 7946, longitude
+ * and latitude on WGS 84 (transformed from the site CRS in double precision), z the world height
+ * in metres as it is (not an ellipsoidal height).
+ */
+public final class TrackLayers {
+
+    /** The GeoPackage table name. */
+    public static final String TABLE = "track";
+
+    private static final JsonFactory JSON = new JsonFactory();
+
+    private TrackLayers() {
+    }
+
+    /** Writes the track in the format the file's extension names ({@code .gpkg} or {@code .geojson}). */
+    public static void write(List<TrackPoint> track, Crs site, Path file) throws IOException {
+        String n = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        if (n.endsWith(".gpkg")) {
+            writeGeoPackage(track, site, file);
+        } else if (n.endsWith(".geojson") || n.endsWith(".json")) {
+            writeGeoJson(track, site, file);
+        } else {
+            throw new IllegalArgumentException(file.getFileName() + ": a track layer is written as .gpkg or .geojson");
+        }
+    }
+
+    /** Reads a track layer (GeoPackage or GeoJSON) back in the site CRS, ordered by frame. */
+    public static List<TrackPoint> read(Path file, Crs site) throws IOException, GisDataException {
+        String n = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        FeatureLayer layer;
+        if (n.endsWith(".gpkg")) {
+            List<String> tables = GeoPackageLayers.layerNames(file);
+            String table = tables.contains(TABLE) ? TABLE : tables.size() == 1 ? tables.get(0) : null;
+            if (table == null) {
+                throw new GisDataException(file.getFileName() + ": no '" + TABLE + "' feature table (tables: " + tables + ")");
+            }
+            layer = GeoPackageLayers.read(file, table);
+        } else if (n.endsWith(".geojson") || n.endsWith(".json")) {
+            layer = GeoJsonLayers.read(file);
+        } else if (n.endsWith(".csv")) {
+            return PoseCsv.read(file);
+        } else {
+            throw new GisDataException(file.getFileName() + ": a track is read from .gpkg, .geojson or a pose .csv");
+        }
+        if (!layer.issues().isEmpty()) {
+            throw new GisDataException(layer.issues().get(0).toString());
+        }
+        return fromLayer(layer.transformedTo(site));
+    }
+
+    /** The track points of a layer written by this class (already in the site CRS). */
+    public static List<TrackPoint> fromLayer(FeatureLayer layer) throws GisDataException {
+        List<TrackPoint> out = new ArrayList<>();
+        for (Feature f : layer.features()) {
+            String where = layer.source() + ": layer '" + layer.name() + "', feature '" + f.id() + "': ";
+            long frame = whole(f, "frame", where);
+            long time = whole(f, "time_ms", where);
+            Object tr = f.attributes().get("tracked");
+            boolean tracked = tr instanceof Boolean b ? b : tr instanceof Number num && num.longValue() != 0;
+            if (!tracked) {
+                out.add(TrackPoint.lost(frame, time));
+                continue;
+            }
+            if (!(f.geometry() instanceof Point p) || p.isEmpty()) {
+                throw new GisDataException(where + "a tracked frame needs a Point geometry");
+            }
+            Coordinate c = p.getCoordinate();
+            List<Integer> markers = new ArrayList<>();
+            String m = f.text("markers");
+            if (m != null && !m.isBlank()) {
+                for (String id : m.split(";")) {
+                    try {
+                        markers.add(Integer.parseInt(id.strip()));
+                    } catch (NumberFormatException e) {
+                        throw new GisDataException(where + "marker id '" + id + "' is not a number");
+                    }
+                }
+            }
+            out.add(new TrackPoint(frame, time, true, c.x, c.y, Double.isNaN(c.getZ()) ? 0 : c.getZ(),
+                    real(f, "qw", where), real(f, "qx", where), real(f, "qy", where), real(f, "qz", where), markers));
+        }
+        out.sort(Comparator.comparingLong(TrackPoint::frame));
+        return out;
+    }
+
+    private static long whole(Feature f, String a, String where) throws GisDataException {
+        Object v = f.attributes().get(a);
+        if (v instanceof Number n) {
+            return n.longValue();
+        }
+        throw new GisDataException(where + "attribute '" + a + "' missing or not a number: " + v);
+    }
+
+    private static double real(Feature f, String a, String where) throws GisDataException {
+        Object v = f.attributes().get(a);
+        if (v instanceof Number n) {
+            return n.doubleValue();
+        }
+        throw new GisDataException(where + "attribute '" + a + "' missing or not a number: " + v);
+    }
+
+    /** RFC 7946 GeoJSON: WGS 84 longitude, latitude; z as in the world. Written atomically. */
+    public static void writeGeoJson(List<TrackPoint> track, Crs site, Path file) throws IOException {
+        CrsTransform toWgs = CrsTransform.create(site, Crs.WGS84);
+        AtomicFiles.write(file, tmp -> {
+            try (JsonGenerator g = JSON.createGenerator(tmp.toFile(), JsonEncoding.UTF8)) {
+                g.writeStartObject();
+                g.writeStringField("type", "FeatureCollection");
+                g.writeStringField("name", TABLE);
+                g.writeArrayFieldStart("features");
+                double[] xy = new double[2];
+                for (TrackPoint t : track) {
+                    g.writeStartObject();
+                    g.writeStringField("type", "Feature");
+                    g.writeNumberField("id", t.frame());
+                    g.writeObjectFieldStart("properties");
+                    g.writeNumberField("frame", t.frame());
+                    g.writeNumberField("time_ms", t.timeMs());
+                    g.writeBooleanField("tracked", t.tracked());
+                    double h = t.headingDeg();
+                    if (Double.isNaN(h)) {
+                        g.writeNullField("heading_deg");
+                    } else {
+                        g.writeNumberField("heading_deg", h);
+                    }
+                    g.writeStringField("markers", markersText(t));
+                    for (String q : new String[] {"qw", "qx", "qy", "qz"}) {
+                        double v = q.equals("qw") ? t.qw() : q.equals("qx") ? t.qx() : q.equals("qy") ? t.qy() : t.qz();
+                        if (t.tracked()) {
+                            g.writeNumberField(q, v);
+                        } else {
+                            g.writeNullField(q);
+                        }
+                    }
+                    g.writeEndObject();
+                    if (t.tracked()) {
+                        xy[0] = t.x();
+                        xy[1] = t.y();
+                        toWgs.transformInPlace(xy);
+                        g.writeObjectFieldStart("geometry");
+                        g.writeStringField("type", "Point");
+                        g.writeArrayFieldStart("coordinates");
+                        g.writeNumber(xy[0]);
+                        g.writeNumber(xy[1]);
+                        g.writeNumber(t.z());
+                        g.writeEndArray();
+                        g.writeEndObject();
+                    } else {
+                        g.writeNullField("geometry");
+                    }
+                    g.writeEndObject();
+                }
+                g.writeEndArray();
+                g.writeEndObject();
+            }
+        });
+    }
+
+    /** OGC GeoPackage: table {@code track}, POINT Z in the site CRS. Written atomically. */
+    public static void writeGeoPackage(List<TrackPoint> track, Crs site, Path file) throws IOException {
+        int epsg = site.epsgCode();
+        if (epsg <= 0) {
+            throw new IllegalArgumentException("a GeoPackage track needs an EPSG site CRS, got " + site);
+        }
+        AtomicFiles.write(file, tmp -> {
+            Files.deleteIfExists(tmp);
+            GeoPackageManager.create(tmp.toFile(), false);
+            GeoPackage gp = GeoPackageManager.open(tmp.toFile(), false);
+            try {
+                SpatialReferenceSystem srs = srs(gp, site);
+                GeometryColumns gc = new GeometryColumns();
+                gc.setTableName(TABLE);
+                gc.setColumnName("geom");
+                gc.setGeometryType(GeometryType.POINT);
+                gc.setZ((byte) 1);
+                gc.setM((byte) 0);
+                gc.setSrsId(srs.getSrsId());
+                List<FeatureColumn> cols = List.of(
+                        FeatureColumn.createColumn("frame", GeoPackageDataType.INTEGER, true),
+                        FeatureColumn.createColumn("time_ms", GeoPackageDataType.INTEGER, true),
+                        FeatureColumn.createColumn("tracked", GeoPackageDataType.BOOLEAN, true),
+                        FeatureColumn.createColumn("heading_deg", GeoPackageDataType.DOUBLE),
+                        FeatureColumn.createColumn("markers", GeoPackageDataType.TEXT),
+                        FeatureColumn.createColumn("qw", GeoPackageDataType.DOUBLE),
+                        FeatureColumn.createColumn("qx", GeoPackageDataType.DOUBLE),
+                        FeatureColumn.createColumn("qy", GeoPackageDataType.DOUBLE),
+                        FeatureColumn.createColumn("qz", GeoPackageDataType.DOUBLE));
+                gp.createFeatureTable(FeatureTableMetadata.create(gc, cols, bounds(track)));
+                FeatureDao dao = gp.getFeatureDao(TABLE);
+                gp.beginTransaction();
+                boolean ok = false;
+                try {
+                    for (TrackPoint t : track) {
+                        FeatureRow row = dao.newRow();
+                        row.setValue("frame", t.frame());
+                        row.setValue("time_ms", t.timeMs());
+                        row.setValue("tracked", t.tracked());
+                        row.setValue("markers", markersText(t));
+                        if (t.tracked()) {
+                            double h = t.headingDeg();
+                            row.setValue("heading_deg", Double.isNaN(h) ? null : h);
+                            row.setValue("qw", t.qw());
+                            row.setValue("qx", t.qx());
+                            row.setValue("qy", t.qy());
+                            row.setValue("qz", t.qz());
+                            row.setGeometry(GeoPackageGeometryData.create(srs.getSrsId(),
+                                    new mil.nga.sf.Point(t.x(), t.y(), t.z())));
+                        }
+                        dao.insert(row);
+                    }
+                    ok = true;
+                } finally {
+                    gp.endTransaction(ok);
+                }
+            } catch (java.sql.SQLException e) {
+                throw new IOException(file.getFileName() + ": cannot write the GeoPackage: " + e.getMessage(), e);
+            } finally {
+                gp.close();
+            }
+        });
+    }
+
+    /** The site CRS's row in gpkg_spatial_ref_sys, made from Proj4J's EPSG WKT when the library has none. */
+    private static SpatialReferenceSystem srs(GeoPackage gp, Crs site) throws java.sql.SQLException {
+        int epsg = site.epsgCode();
+        var dao = gp.getSpatialReferenceSystemDao();
+        for (SpatialReferenceSystem s : dao.queryForAll()) {
+            if ("EPSG".equalsIgnoreCase(s.getOrganization()) && s.getOrganizationCoordsysId() == epsg) {
+                return s;
+            }
+        }
+        String wkt = EpsgWkt.of(epsg);
+        SpatialReferenceSystem s = new SpatialReferenceSystem();
+        s.setSrsId(epsg);
+        s.setSrsName(wkt.replaceFirst("^[A-Z]+\\[\"([^\"]*)\".*$", "$1"));
+        s.setOrganization("EPSG");
+        s.setOrganizationCoordsysId(epsg);
+        s.setDefinition(wkt);
+        s.setDescription(site.code());
+        dao.create(s);
+        return s;
+    }
+
+    private static BoundingBox bounds(List<TrackPoint> track) {
+        double minX = Double.POSITIVE_INFINITY;
+        double minY = Double.POSITIVE_INFINITY;
+        double maxX = Double.NEGATIVE_INFINITY;
+        double maxY = Double.NEGATIVE_INFINITY;
+        for (TrackPoint t : track) {
+            if (t.tracked()) {
+                minX = Math.min(minX, t.x());
+                minY = Math.min(minY, t.y());
+                maxX = Math.max(maxX, t.x());
+                maxY = Math.max(maxY, t.y());
+            }
+        }
+        return minX > maxX ? new BoundingBox(0, 0, 0, 0) : new BoundingBox(minX, minY, maxX, maxY);
+    }
+
+    private static String markersText(TrackPoint t) {
+        StringBuilder sb = new StringBuilder();
+        for (Integer m : t.markers()) {
+            if (sb.length() > 0) {
+                sb.append(';');
+            }
+            sb.append(m);
+        }
+        return sb.toString();
+    }
+
+    /** The trail of a track for the map: one polyline (x, y pairs) per run of tracked frames. */
+    public static List<double[]> trail(List<TrackPoint> track) {
+        List<double[]> out = new ArrayList<>();
+        List<Double> run = new ArrayList<>();
+        for (TrackPoint t : track) {
+            if (t.tracked()) {
+                run.add(t.x());
+                run.add(t.y());
+            } else if (!run.isEmpty()) {
+                out.add(run.stream().mapToDouble(Double::doubleValue).toArray());
+                run.clear();
+            }
+        }
+        if (!run.isEmpty()) {
+            out.add(run.stream().mapToDouble(Double::doubleValue).toArray());
+        }
+        return out;
+    }
+}
