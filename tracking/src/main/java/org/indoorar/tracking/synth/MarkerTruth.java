@@ -1,0 +1,40 @@
+package org.indoorar.tracking.synth;
+
+import org.indoorar.config.geom.Pose;
+
+/**
+ * The exact ground truth of one marker in one synthetic frame.
+ *
+ * @param markerId         the marker's id
+ * @param corners          the black square's corners in the frame, pixels, OpenCV's convention (pixel
+ *                         centres at whole numbers) and corner order (top-left, top-right,
+ *                         bottom-right, bottom-left): x0, y0, x1, y1, ..., lens distortion included
+ *                         when the frame was rendered with it
+ * @param cameraFromMarker T_CM: the pose of the marker frame in the camera frame (metres, OpenCV axes)
+ * @param distanceMetres   distance from the camera centre to the marker's centre
+ * @param inFrame          whether all four corners lie inside the image
+ */
+public record MarkerTruth(int markerId, double[] corners, Pose cameraFromMarker, double distanceMetres,
+                          boolean inFrame) {
+    public MarkerTruth {
+        if (corners.length != 8) {
+            throw new IllegalArgumentException("a marker has 4 corners (8 numbers), got " + corners.length);
+        }
+        corners = corners.clone();
+    }
+
+    @Override
+    public double[] corners() {
+        return corners.clone();
+    }
+
+    /** Corner i's x (0..3). */
+    public double x(int i) {
+        return corners[2 * i];
+    }
+
+    /** Corner i's y (0..3). */
+    public double y(int i) {
+        return corners[2 * i + 1];
+    }
+}
