@@ -441,7 +441,9 @@ public final class GltfBuilder {
             if (names.get(i) != null) {
                 sj.put("name", names.get(i));
             }
-            sj.put("nodes", roots.get(i));
+            if (!roots.get(i).isEmpty()) {
+                sj.put("nodes", roots.get(i)); // glTF arrays may not be empty
+            }
             sj.put("extras", originExtras);
             scenes.add(sj);
         }
@@ -467,7 +469,9 @@ public final class GltfBuilder {
         }
         root.put("scene", 0);
         root.put("scenes", scenes);
-        root.put("nodes", nodeJson);
+        if (!nodeJson.isEmpty()) {
+            root.put("nodes", nodeJson);
+        }
         if (!meshJson.isEmpty()) {
             root.put("meshes", meshJson);
         }
