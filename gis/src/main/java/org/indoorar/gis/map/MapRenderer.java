@@ -231,12 +231,13 @@ public final class MapRenderer {
             double a = Math.toRadians(u.headingDeg() - p.v.rotationDeg());
             double dx = Math.sin(a);
             double dy = -Math.cos(a);
-            double len = 22;
-            double w = 9;
+            double len = 30;
+            double w = 10;
+            double back = 4;
             Path2D.Double arrow = new Path2D.Double();
             arrow.moveTo(x + dx * len, y + dy * len);
-            arrow.lineTo(x - dy * w, y + dx * w);
-            arrow.lineTo(x + dy * w, y - dx * w);
+            arrow.lineTo(x + dx * back - dy * w, y + dy * back + dx * w);
+            arrow.lineTo(x + dx * back + dy * w, y + dy * back - dx * w);
             arrow.closePath();
             g.setColor(MapScene.USER);
             g.fill(arrow);
@@ -284,7 +285,7 @@ public final class MapRenderer {
 
     private static void drawNorthArrow(Graphics2D g, MapView view) {
         double cx = view.width() - 30;
-        double cy = 38;
+        double cy = 44;
         double a = Math.toRadians(-view.rotationDeg());
         double dx = Math.sin(a);
         double dy = -Math.cos(a);
