@@ -1,0 +1,442 @@
+package org.indoorar.tracking.bench;
+
+import java.io.PrintStream;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import java.util.TreeMap;
+import org.indoorar.config.geom.Pose;
+import org.indoorar.config.geom.Vec3;
+import org.indoorar.config.library.MarkerEntry;
+import org.indoorar.config.library.MarkerLibrary;
+import org.indoorar.tracking.OpenCvNatives;
+import org.indoorar.tracking.camera.CameraIntrinsics;
+import org.indoorar.tracking.detect.CornerRefinement;
+import org.indoorar.tracking.detect.MarkerDetection;
+import org.indoorar.tracking.detect.MarkerDetector;
+import org.indoorar.tracking.engine.FrameResult;
+import org.indoorar.tracking.engine.StageTimes;
+import org.indoorar.tracking.engine.TrackingPipeline;
+import org.indoorar.tracking.pose.MarkerPose;
+import org.indoorar.tracking.pose.MarkerPoseEstimator;
+import org.indoorar.tracking.synth.RenderSettings;
+import org.indoorar.tracking.synth.Scenarios;
+import org.indoorar.tracking.synth.SyntheticFrame;
+import org.indoorar.tracking.synth.SyntheticVideo;
+import org.indoorar.tracking.video.Frame;
+import org.opencv.core.Mat;
+import org.opencv.core.MatOfByte;
+import org.opencv.core.MatOfInt;
+import org.opencv.imgcodecs.Imgcodecs;
+
+/**
+ * The tracking benchmark: stage times per frame at three resolutions, the accuracy table by marker
+ * distance, and the jitter of a still camera, for this project's tracker beside plain OpenCV measured
+ * in the same run on the same frames.
+ *
+ * <p>Frames come from the synthetic renderer ({@link Scenarios}: 60 degree horizontal field of view,
+ * 200 mm DICT_4X4_50 markers with white margins on a cluttered wall, blur 0.7 px, noise 3 grey
+ * levels), each passed through a JPEG round trip at quality 95 as an MJPEG recording would be, and
+ * rendered before any timing starts.
+ *
+ * <p>Methods compared:
+ * <ul>
+ * <li>{@code indoorar}: the whole {@link TrackingPipeline} (edge fit, IPPE_SQUARE, joint LM pose);
+ * accuracy unsmoothed, jitter with and without smoothing;</li>
+ * <li>{@code opencv-none}: OpenCV 4.9 default detection (no refinement), the pose of each marker by
+ * IPPE_SQUARE on its own (each marker's pose is one sample);</li>
+ * <li>{@code opencv-subpix}: the same with CORNER_REFINE_SUBPIX;</li>
+ * <li>{@code opencv-apriltag}: CORNER_REFINE_APRILTAG (its +0.5 px shift removed) with the joint LM
+ * pose, i.e. the accurate but slow OpenCV way.</li>
+ * </ul>
+ */
+public final class TrackingBenchmark {
+
+    /** What to run; small numbers keep a development run short. */
+    public record Options(int timingFrames, int framesPerView, int jitterFrames, boolean includeAprilTag,
+                          List<int[]> resolutions) {
+        public static final Options DEFAULT = new Options(60, 6, 90, true,
+                List.of(new int[] {640, 480}, new int[] {1280, 720}, new int[] {1920, 1080}));
+    }
+
+    /** One row of the accuracy table. */
+    public record AccuracyRow(String method, double distance, int frames, double detectionRate, double medianMm,
+                              double p95Mm, double medianRotDeg) {
+    }
+
+    /** One row of the timing table. */
+    public record TimingRow(String method, int width, int height, StageTimes mean, double p95TotalMs) {
+    }
+
+    /** Jitter of a still camera: RMS distance of the positions from their mean, mm. */
+    public record JitterRow(String method, double distance, double rmsMm, double biasMm) {
+    }
+
+    /** All the figures of one run. */
+    public record Report(List<TimingRow> timing, List<AccuracyRow> accuracy, List<JitterRow> jitter) {
+    }
+
+    private static final double FOV = 60;
+    private static final int JPEG_QUALITY = 95;
+
+    private final Options options;
+    private final PrintStream progress;
+
+    public TrackingBenchmark(Options options, PrintStream progress) {
+        OpenCvNatives.load();
+        this.options = options;
+        this.progress = progress;
+    }
+
+    /** A truth-labelled frame kept in memory. */
+    private record Sample(Frame frame, Pose truth, double distance) {
+    }
+
+    public Report run() {
+        List<TimingRow> timing = new ArrayList<>();
+        for (int[] res : options.resolutions()) {
+            timing.addAll(timing(res[0], res[1]));
+        }
+        List<AccuracyRow> accuracy = accuracy();
+        List<JitterRow> jitter = jitter(2.0);
+        return new Report(timing, accuracy, jitter);
+    }
+
+    // ---------------------------------------------------------------- frames
+
+    private List<Sample> render(Scenarios.Scenario sc, CameraIntrinsics k, int max, String what) {
+        progress.printf(Locale.ROOT, "rendering %s at %dx%d...%n", what, k.width(), k.height());
+        List<Sample> out = new ArrayList<>();
+        try (SyntheticVideo video = sc.video(k, RenderSettings.DEFAULT.withLensDistortion(false))) {
+            int n = Math.min(max, video.frameCount());
+            for (int i = 0; i < n; i++) {
+                SyntheticFrame f = video.render(i);
+                Mat jpeg = jpeg(f.frame().image());
+                f.frame().release();
+                out.add(new Sample(new Frame(f.frame().index(), f.frame().timeMs(), jpeg), f.truth().pose(),
+                        distanceOf(f.label())));
+            }
+        }
+        return out;
+    }
+
+    private static double distanceOf(String label) {
+        for (String part : label.split("\\s+")) {
+            if (part.startsWith("d=")) {
+                return Double.parseDouble(part.substring(2));
+            }
+        }
+        return Double.NaN;
+    }
+
+    private static Mat jpeg(Mat img) {
+        MatOfByte buf = new MatOfByte();
+        Imgcodecs.imencode(".jpg", img, buf, new MatOfInt(Imgcodecs.IMWRITE_JPEG_QUALITY, JPEG_QUALITY));
+        Mat out = Imgcodecs.imdecode(buf, Imgcodecs.IMREAD_COLOR);
+        buf.release();
+        return out;
+    }
+
+    private static void release(List<Sample> samples) {
+        samples.forEach(s -> s.frame().release());
+    }
+
+    // ---------------------------------------------------------------- methods
+
+    /** The poses one method gives for one frame: each with the markers it rests on. */
+    private interface Method extends AutoCloseable {
+        String name();
+
+        /** Camera poses in the world for this frame (several for per-marker methods; empty: not detected). */
+        List<Pose> poses(Frame f);
+
+        StageTimes lastTimes();
+
+        @Override
+        void close();
+    }
+
+    private static final class PipelineMethod implements Method {
+        private final String name;
+        private final TrackingPipeline pipeline;
+        private StageTimes last = StageTimes.ZERO;
+
+        PipelineMethod(String name, MarkerLibrary lib, CameraIntrinsics k, TrackingPipeline.Settings s) {
+            this.name = name;
+            this.pipeline = new TrackingPipeline(lib, k, s);
+        }
+
+        @Override
+        public String name() {
+            return name;
+        }
+
+        @Override
+        public List<Pose> poses(Frame f) {
+            FrameResult r = pipeline.process(f);
+            last = r.times();
+            return r.pose().tracked() ? List.of(r.pose().pose()) : List.of();
+        }
+
+        @Override
+        public StageTimes lastTimes() {
+            return last;
+        }
+
+        void reset() {
+            pipeline.reset();
+        }
+
+        @Override
+        public void close() {
+            pipeline.close();
+        }
+    }
+
+    /** Plain OpenCV: detection with one of its refinements, each marker's IPPE_SQUARE pose on its own. */
+    private static final class PerMarkerMethod implements Method {
+        private final String name;
+        private final MarkerLibrary lib;
+        private final CameraIntrinsics k;
+        private final MarkerDetector detector;
+        private final MarkerPoseEstimator estimator = new MarkerPoseEstimator(
+                new MarkerPoseEstimator.Settings(1e9, 3, 0.15));
+        private StageTimes last = StageTimes.ZERO;
+
+        PerMarkerMethod(String name, MarkerLibrary lib, CameraIntrinsics k, CornerRefinement r) {
+            this.name = name;
+            this.lib = lib;
+            this.k = k;
+            this.detector = new MarkerDetector(lib.dictionary(), r, new org.indoorar.tracking.detect.EdgeCornerRefiner());
+        }
+
+        @Override
+        public String name() {
+            return name;
+        }
+
+        @Override
+        public List<Pose> poses(Frame f) {
+            long t0 = System.nanoTime();
+            Mat grey = MarkerDetector.toGrey(f.image());
+            List<MarkerDetection> ds = detector.detectRough(grey);
+            grey.release();
+            long t1 = System.nanoTime();
+            List<Pose> out = new ArrayList<>();
+            for (MarkerDetection d : ds) {
+                Optional<MarkerEntry> m = lib.byId(d.markerId());
+                if (m.isEmpty()) {
+                    continue;
+                }
+                Optional<MarkerPose> p = estimator.estimate(d, m.get().sideMetres(), k);
+                p.ifPresent(mp -> out.add(m.get().userInWorld(mp.matrix(), lib.trackingScale())));
+            }
+            long t2 = System.nanoTime();
+            last = new StageTimes((t1 - t0) / 1e6, 0, (t2 - t1) / 1e6, 0, 0);
+            return out;
+        }
+
+        @Override
+        public StageTimes lastTimes() {
+            return last;
+        }
+
+        @Override
+        public void close() {
+            detector.close();
+        }
+    }
+
+    private List<Method> methods(MarkerLibrary lib, CameraIntrinsics k, boolean smoothing, boolean aprilTag) {
+        List<Method> m = new ArrayList<>();
+        m.add(new PipelineMethod("indoorar", lib, k, TrackingPipeline.Settings.DEFAULT.withSmoothing(smoothing)));
+        m.add(new PerMarkerMethod("opencv-none", lib, k, CornerRefinement.NONE));
+        m.add(new PerMarkerMethod("opencv-subpix", lib, k, CornerRefinement.OPENCV_SUBPIX));
+        if (aprilTag) {
+            m.add(new PipelineMethod("opencv-apriltag+joint", lib, k, TrackingPipeline.Settings.DEFAULT
+                    .withRefinement(CornerRefinement.OPENCV_APRILTAG).withSmoothing(smoothing)));
+        }
+        return m;
+    }
+
+    // ---------------------------------------------------------------- timing
+
+    private List<TimingRow> timing(int w, int h) {
+        CameraIntrinsics k = CameraIntrinsics.ideal(w, h, FOV);
+        Scenarios.Scenario sc = Scenarios.corridorWalk(options.timingFrames() / 30.0 + 1, 30, 11);
+        List<Sample> samples = render(sc, k, options.timingFrames(), "corridor walk");
+        List<TimingRow> rows = new ArrayList<>();
+        boolean april = options.includeAprilTag();
+        for (Method m : methods(sc.scene().library(), k, true, april)) {
+            try (m) {
+                // warm-up: the JIT and OpenCV's first-call allocations
+                for (int i = 0; i < Math.min(5, samples.size()); i++) {
+                    m.poses(samples.get(i).frame());
+                }
+                if (m instanceof PipelineMethod pm) {
+                    pm.reset();
+                }
+                StageTimes sum = StageTimes.ZERO;
+                double[] totals = new double[samples.size()];
+                for (int i = 0; i < samples.size(); i++) {
+                    m.poses(samples.get(i).frame());
+                    sum = sum.plus(m.lastTimes());
+                    totals[i] = m.lastTimes().totalMs();
+                }
+                Arrays.sort(totals);
+                rows.add(new TimingRow(m.name(), w, h, sum.dividedBy(samples.size()), percentile(totals, 0.95)));
+                progress.printf(Locale.ROOT, "  %-22s %4dx%-4d %.2f ms/frame%n", m.name(), w, h,
+                        sum.dividedBy(samples.size()).totalMs());
+            }
+        }
+        release(samples);
+        return rows;
+    }
+
+    // ---------------------------------------------------------------- accuracy
+
+    private List<AccuracyRow> accuracy() {
+        CameraIntrinsics k = CameraIntrinsics.ideal(640, 480, FOV);
+        Scenarios.Scenario sc = Scenarios.distanceSweep(options.framesPerView(), 30, 5);
+        List<Sample> samples = render(sc, k, Integer.MAX_VALUE, "distance sweep");
+        List<AccuracyRow> rows = new ArrayList<>();
+        for (Method m : methods(sc.scene().library(), k, false, options.includeAprilTag())) {
+            try (m) {
+                Map<Double, List<double[]>> byDistance = new TreeMap<>();
+                Map<Double, int[]> counts = new TreeMap<>();
+                for (Sample s : samples) {
+                    if (m instanceof PipelineMethod pm) {
+                        pm.reset(); // every view stands alone: no help from the previous frame
+                    }
+                    double bin = bin(s.distance());
+                    List<Pose> poses = m.poses(s.frame());
+                    int[] c = counts.computeIfAbsent(bin, b -> new int[2]);
+                    c[0]++;
+                    if (!poses.isEmpty()) {
+                        c[1]++;
+                    }
+                    for (Pose p : poses) {
+                        byDistance.computeIfAbsent(bin, b -> new ArrayList<>()).add(new double[] {
+                                p.position().distance(s.truth().position()) * 1000,
+                                Math.toDegrees(p.rotation().angleTo(s.truth().rotation()))});
+                    }
+                }
+                for (Map.Entry<Double, int[]> e : counts.entrySet()) {
+                    List<double[]> errs = byDistance.getOrDefault(e.getKey(), List.of());
+                    double[] pos = errs.stream().mapToDouble(a -> a[0]).sorted().toArray();
+                    double[] rot = errs.stream().mapToDouble(a -> a[1]).sorted().toArray();
+                    rows.add(new AccuracyRow(m.name(), e.getKey(), e.getValue()[0],
+                            e.getValue()[1] / (double) e.getValue()[0], percentile(pos, 0.5), percentile(pos, 0.95),
+                            percentile(rot, 0.5)));
+                }
+                progress.printf(Locale.ROOT, "  accuracy of %s done%n", m.name());
+            }
+        }
+        release(samples);
+        return rows;
+    }
+
+    /** The sweep's nominal distance nearest the frame's (the labels carry the exact distance). */
+    private static double bin(double d) {
+        double best = Double.NaN;
+        for (double b : Scenarios.SWEEP_DISTANCES) {
+            if (Double.isNaN(best) || Math.abs(b - d) < Math.abs(best - d)) {
+                best = b;
+            }
+        }
+        return best;
+    }
+
+    // ---------------------------------------------------------------- jitter
+
+    private List<JitterRow> jitter(double distance) {
+        CameraIntrinsics k = CameraIntrinsics.ideal(640, 480, FOV);
+        Scenarios.Scenario sc = Scenarios.still(distance, options.jitterFrames(), 30);
+        List<Sample> samples = render(sc, k, Integer.MAX_VALUE, "still camera");
+        Pose truth = samples.get(0).truth();
+        List<JitterRow> rows = new ArrayList<>();
+        Map<String, Method> ms = new LinkedHashMap<>();
+        ms.put("indoorar (smoothed)", new PipelineMethod("indoorar (smoothed)", sc.scene().library(), k,
+                TrackingPipeline.Settings.DEFAULT));
+        for (Method m : methods(sc.scene().library(), k, false, options.includeAprilTag())) {
+            ms.put(m.name() + (m instanceof PipelineMethod ? " (raw)" : ""), m);
+        }
+        for (Map.Entry<String, Method> e : ms.entrySet()) {
+            try (Method m = e.getValue()) {
+                List<Vec3> ps = new ArrayList<>();
+                for (Sample s : samples) {
+                    List<Pose> poses = m.poses(s.frame());
+                    if (!poses.isEmpty()) {
+                        ps.add(poses.get(0).position()); // per-marker methods: the first marker's pose
+                    }
+                }
+                if (ps.isEmpty()) {
+                    rows.add(new JitterRow(e.getKey(), distance, Double.NaN, Double.NaN));
+                    continue;
+                }
+                // Skip the first second of the smoothed run (the filter settles).
+                List<Vec3> use = e.getKey().contains("smoothed") && ps.size() > 40 ? ps.subList(30, ps.size()) : ps;
+                Vec3 mean = Vec3.ZERO;
+                for (Vec3 p : use) {
+                    mean = mean.plus(p.minus(truth.position()));
+                }
+                mean = mean.times(1.0 / use.size());
+                double ss = 0;
+                for (Vec3 p : use) {
+                    Vec3 d = p.minus(truth.position()).minus(mean);
+                    ss += d.dot(d);
+                }
+                rows.add(new JitterRow(e.getKey(), distance, Math.sqrt(ss / use.size()) * 1000, mean.length() * 1000));
+            }
+        }
+        release(samples);
+        return rows;
+    }
+
+    static double percentile(double[] sorted, double q) {
+        if (sorted.length == 0) {
+            return Double.NaN;
+        }
+        double pos = q * (sorted.length - 1);
+        int lo = (int) Math.floor(pos);
+        int hi = Math.min(sorted.length - 1, lo + 1);
+        return sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - lo);
+    }
+
+    // ---------------------------------------------------------------- report
+
+    /** The report as Markdown tables. */
+    public static String markdown(Report r) {
+        StringBuilder sb = new StringBuilder();
+        sb.append("Stage times, milliseconds per frame (mean; p95 of the total), corridor walk:\n\n");
+        sb.append("| method | resolution | detect | refine | pose | fuse | smooth | total | p95 total |\n");
+        sb.append("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
+        for (TimingRow t : r.timing()) {
+            StageTimes s = t.mean();
+            sb.append(String.format(Locale.ROOT, "| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |%n",
+                    t.method(), t.width(), t.height(), s.detectMs(), s.refineMs(), s.poseMs(), s.fuseMs(),
+                    s.smoothMs(), s.totalMs(), t.p95TotalMs()));
+        }
+        sb.append("\nAccuracy by distance from the camera to the middle of the marker pair (640x480, unsmoothed;"
+                + " per-marker methods count each marker's pose as one sample):\n\n");
+        sb.append("| method | distance m | frames | detection rate | median position error mm |"
+                + " p95 position error mm | median rotation error deg |\n");
+        sb.append("|---|---:|---:|---:|---:|---:|---:|\n");
+        for (AccuracyRow a : r.accuracy()) {
+            sb.append(String.format(Locale.ROOT, "| %s | %.1f | %d | %.0f%% | %.1f | %.1f | %.2f |%n", a.method(),
+                    a.distance(), a.frames(), a.detectionRate() * 100, a.medianMm(), a.p95Mm(), a.medianRotDeg()));
+        }
+        sb.append("\nStill camera (RMS distance of the positions from their mean; bias = distance of the mean"
+                + " from the truth):\n\n");
+        sb.append("| method | distance m | RMS jitter mm | bias mm |\n|---|---:|---:|---:|\n");
+        for (JitterRow j : r.jitter()) {
+            sb.append(String.format(Locale.ROOT, "| %s | %.1f | %.3f | %.1f |%n", j.method(), j.distance(), j.rmsMm(),
+                    j.biasMm()));
+        }
+        return sb.toString();
+    }
+}

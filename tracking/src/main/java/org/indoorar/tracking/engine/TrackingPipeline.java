@@ -1,0 +1,219 @@
+package org.indoorar.tracking.engine;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import org.indoorar.config.geom.Pose;
+import org.indoorar.config.library.MarkerEntry;
+import org.indoorar.config.library.MarkerLibrary;
+import org.indoorar.tracking.TrackedPose;
+import org.indoorar.tracking.camera.CameraIntrinsics;
+import org.indoorar.tracking.detect.CornerRefinement;
+import org.indoorar.tracking.detect.EdgeCornerRefiner;
+import org.indoorar.tracking.detect.MarkerDetection;
+import org.indoorar.tracking.detect.MarkerDetector;
+import org.indoorar.tracking.fuse.JointPoseEstimator;
+import org.indoorar.tracking.fuse.WorldFix;
+import org.indoorar.tracking.fuse.WorldPoseSolver;
+import org.indoorar.tracking.pose.MarkerPose;
+import org.indoorar.tracking.pose.MarkerPoseEstimator;
+import org.indoorar.tracking.smooth.PoseSmoother;
+import org.indoorar.tracking.video.Frame;
+import org.opencv.core.Mat;
+
+/**
+ * The tracking step for one frame, on the caller's thread: detect the library's markers, refine
+ * their corners, estimate each marker's pose, fuse them into the user's pose in the world, smooth it
+ * and keep the tracking state (Figure 3.6 of the thesis).
+ *
+ * <p>Ambiguity of each marker's pose: the solution consistent with the other markers (the joint
+ * pose) wins; failing that, the one nearer this marker's pose in the previous frame (within
+ * {@link Settings#previousFrameMaxAgeMs()}); failing that, the lower reprojection error.
+ *
+ * <p>State: {@link TrackingState#TRACKING} while library markers give a pose;
+ * {@link TrackingState#HOLDING} and then, after {@link Settings#lostAfterMs()} without one,
+ * {@link TrackingState#LOST}, both holding the last pose. When markers come back after the tracker
+ * was lost, the smoother restarts from the new pose (no lag from the old one).
+ *
+ * <p>Threading: mutable (previous poses, smoother, the OpenCV detector); one thread at a time, the
+ * tracker's. It never releases the frames it is given.
+ */
+public final class TrackingPipeline implements AutoCloseable {
+
+    /**
+     * Settings of the whole step, each with a documented default.
+     *
+     * @param refinement            corner refinement; default {@link CornerRefinement#EDGE_FIT}
+     * @param edge                  edge fit settings
+     * @param pose                  single-marker pose settings
+     * @param joint                 joint pose settings
+     * @param smoothing             smoothing settings (switch off with {@code withEnabled(false)})
+     * @param lostAfterMs           time without markers after which the state is LOST; default 1000
+     * @param previousFrameMaxAgeMs a marker's previous pose helps resolve its ambiguity when it is at most
+     *                              this old; default 250
+     */
+    public record Settings(CornerRefinement refinement, EdgeCornerRefiner.Settings edge,
+                           MarkerPoseEstimator.Settings pose, JointPoseEstimator.Settings joint,
+                           PoseSmoother.Settings smoothing, long lostAfterMs, long previousFrameMaxAgeMs) {
+        public static final Settings DEFAULT = new Settings(CornerRefinement.EDGE_FIT, EdgeCornerRefiner.Settings.DEFAULT,
+                MarkerPoseEstimator.Settings.DEFAULT, JointPoseEstimator.Settings.DEFAULT, PoseSmoother.Settings.DEFAULT,
+                1000, 250);
+
+        public Settings {
+            if (lostAfterMs < 0 || previousFrameMaxAgeMs < 0) {
+                throw new IllegalArgumentException("times must not be negative");
+            }
+        }
+
+        public Settings withSmoothing(boolean on) {
+            return new Settings(refinement, edge, pose, joint, smoothing.withEnabled(on), lostAfterMs, previousFrameMaxAgeMs);
+        }
+
+        public Settings withRefinement(CornerRefinement r) {
+            return new Settings(r, edge, pose, joint, smoothing, lostAfterMs, previousFrameMaxAgeMs);
+        }
+
+        public Settings withLostAfterMs(long ms) {
+            return new Settings(refinement, edge, pose, joint, smoothing, ms, previousFrameMaxAgeMs);
+        }
+    }
+
+    private record Previous(Pose cameraFromMarker, long timeMs) {
+    }
+
+    private final MarkerLibrary library;
+    private final CameraIntrinsics intrinsics;
+    private final Settings settings;
+    private final MarkerDetector detector;
+    private final MarkerPoseEstimator poseEstimator;
+    private final WorldPoseSolver solver;
+    private final PoseSmoother smoother;
+    private final Map<Integer, Previous> previous = new HashMap<>();
+    private TrackingState state = TrackingState.SEARCHING;
+    private Pose lastPose;
+    private long lastSeenMs;
+
+    /**
+     * @param library    the markers (their dictionary is the detector's) and the tracking scale
+     * @param intrinsics the camera, for exactly the size of the frames to come
+     */
+    public TrackingPipeline(MarkerLibrary library, CameraIntrinsics intrinsics, Settings settings) {
+        this.library = library;
+        this.intrinsics = intrinsics;
+        this.settings = settings;
+        this.detector = new MarkerDetector(library.dictionary(), settings.refinement(), new EdgeCornerRefiner(settings.edge()));
+        this.poseEstimator = new MarkerPoseEstimator(settings.pose());
+        this.solver = new WorldPoseSolver(library, new JointPoseEstimator(settings.joint()));
+        this.smoother = new PoseSmoother(settings.smoothing());
+    }
+
+    public TrackingPipeline(MarkerLibrary library, CameraIntrinsics intrinsics) {
+        this(library, intrinsics, Settings.DEFAULT);
+    }
+
+    public MarkerLibrary library() {
+        return library;
+    }
+
+    public CameraIntrinsics intrinsics() {
+        return intrinsics;
+    }
+
+    public Settings settings() {
+        return settings;
+    }
+
+    public TrackingState state() {
+        return state;
+    }
+
+    /** Forgets the past (previous poses, smoother, state). */
+    public void reset() {
+        previous.clear();
+        smoother.reset();
+        state = TrackingState.SEARCHING;
+        lastPose = null;
+    }
+
+    /**
+     * The tracking step for one frame.
+     *
+     * @throws IllegalArgumentException when the frame is not the intrinsics' size
+     */
+    public FrameResult process(Frame frame) {
+        Mat image = frame.image();
+        if (image.cols() != intrinsics.width() || image.rows() != intrinsics.height()) {
+            throw new IllegalArgumentException("frame " + frame.index() + " is " + image.cols() + "x" + image.rows()
+                    + " but the camera intrinsics are for " + intrinsics.width() + "x" + intrinsics.height());
+        }
+        long t0 = System.nanoTime();
+        Mat grey = MarkerDetector.toGrey(image);
+        List<MarkerDetection> rough;
+        List<MarkerDetection> detections;
+        long t1;
+        try {
+            rough = detector.detectRough(grey);
+            t1 = System.nanoTime();
+            detections = detector.refine(grey, rough, intrinsics);
+        } finally {
+            if (grey != image) {
+                grey.release();
+            }
+        }
+        long t2 = System.nanoTime();
+
+        List<JointPoseEstimator.Observation> obs = new ArrayList<>();
+        for (MarkerDetection d : detections) {
+            Optional<MarkerEntry> entry = library.byId(d.markerId());
+            if (entry.isEmpty()) {
+                continue;
+            }
+            Optional<MarkerPose> mp = poseEstimator.estimate(d, entry.get().sideMetres(), intrinsics);
+            if (mp.isEmpty()) {
+                continue;
+            }
+            MarkerPose p = mp.get();
+            Previous prev = previous.get(d.markerId());
+            if (prev != null && frame.timeMs() - prev.timeMs() <= settings.previousFrameMaxAgeMs()) {
+                p = MarkerPoseEstimator.resolve(p, prev.cameraFromMarker(), MarkerPose.Choice.PREVIOUS_FRAME);
+            }
+            obs.add(new JointPoseEstimator.Observation(entry.get(), d, p));
+        }
+        long t3 = System.nanoTime();
+
+        Optional<WorldFix> fix = solver.solve(obs, intrinsics);
+        long t4 = System.nanoTime();
+
+        TrackedPose row;
+        if (fix.isPresent()) {
+            if (state == TrackingState.LOST || state == TrackingState.SEARCHING) {
+                smoother.reset();
+            }
+            Pose smoothed = smoother.smooth(fix.get().userInWorld(), frame.timeMs());
+            row = new TrackedPose(frame.index(), frame.timeMs(), true, smoothed, fix.get().markers());
+            lastPose = smoothed;
+            lastSeenMs = frame.timeMs();
+            state = TrackingState.TRACKING;
+            for (Map.Entry<Integer, MarkerPose> e : fix.get().markerPoses().entrySet()) {
+                previous.put(e.getKey(), new Previous(e.getValue().cameraFromMarker(), frame.timeMs()));
+            }
+        } else {
+            row = TrackedPose.untracked(frame.index(), frame.timeMs());
+            if (state != TrackingState.SEARCHING) {
+                state = frame.timeMs() - lastSeenMs >= settings.lostAfterMs() ? TrackingState.LOST : TrackingState.HOLDING;
+            }
+        }
+        previous.values().removeIf(p -> frame.timeMs() - p.timeMs() > settings.previousFrameMaxAgeMs());
+        long t5 = System.nanoTime();
+        StageTimes times = new StageTimes((t1 - t0) / 1e6, (t2 - t1) / 1e6, (t3 - t2) / 1e6, (t4 - t3) / 1e6,
+                (t5 - t4) / 1e6);
+        return new FrameResult(row, state, lastPose, detections, fix.orElse(null), times, 0);
+    }
+
+    @Override
+    public void close() {
+        detector.close();
+    }
+}

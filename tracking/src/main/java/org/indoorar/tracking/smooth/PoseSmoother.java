@@ -1,0 +1,112 @@
+package org.indoorar.tracking.smooth;
+
+import org.indoorar.config.geom.Pose;
+import org.indoorar.config.geom.Quat;
+import org.indoorar.config.geom.Vec3;
+import org.joml.Quaterniond;
+
+/**
+ * Smooths the user's pose against flicker: a {@link OneEuroFilter} on the camera position, and the
+ * same filter on the orientation written for rotations: the smoothed orientation moves toward the raw
+ * one along the shortest arc (slerp) by the One Euro factor, its cutoff rising with the low-passed
+ * angular speed (rad/s), so there is no wrap of angles and no quaternion double-cover trouble.
+ *
+ * <p>It restarts from the raw pose (no lag left over from before) on {@link #reset()}, which the
+ * tracker calls when it re-acquires markers after losing them, and when the samples are more than
+ * {@link Settings#resetAfterMs()} apart.
+ *
+ * <p>Frames and units: poses T_WU as the tracker gives them (world coordinates in metres, double
+ * precision throughout: the filter state is the position itself, never a float); time in ms.
+ * Mutable, used by the tracker's thread only.
+ */
+public final class PoseSmoother {
+
+    /**
+     * @param enabled        false: poses pass through unchanged
+     * @param posMinCutoffHz position cutoff when still, Hz; default 0.6
+     * @param posBeta        position cutoff rise, Hz per m/s; default 10 (walking at 1.4 m/s: 14.6 Hz, a
+     *                       time constant of 11 ms)
+     * @param rotMinCutoffHz orientation cutoff when still, Hz; default 0.6
+     * @param rotBeta        orientation cutoff rise, Hz per rad/s; default 6
+     * @param dCutoffHz      cutoff of the speed estimate, Hz; default 1.5
+     * @param resetAfterMs   a gap longer than this between samples restarts the filter; default 500
+     */
+    public record Settings(boolean enabled, double posMinCutoffHz, double posBeta, double rotMinCutoffHz,
+                           double rotBeta, double dCutoffHz, long resetAfterMs) {
+        public static final Settings DEFAULT = new Settings(true, 0.6, 10, 0.6, 6, 1.5, 500);
+        public static final Settings OFF = new Settings(false, 0.6, 10, 0.6, 6, 1.5, 500);
+
+        public Settings withEnabled(boolean on) {
+            return new Settings(on, posMinCutoffHz, posBeta, rotMinCutoffHz, rotBeta, dCutoffHz, resetAfterMs);
+        }
+    }
+
+    private final Settings settings;
+    private final OneEuroFilter position;
+    private Quaterniond smoothedQ;
+    private Quaterniond lastRawQ;
+    private double angularSpeed;
+    private long lastRotMs;
+    private Vec3 anchor;
+    private long lastMs = Long.MIN_VALUE;
+
+    public PoseSmoother(Settings settings) {
+        this.settings = settings;
+        this.position = new OneEuroFilter(3, settings.posMinCutoffHz(), settings.posBeta(), settings.dCutoffHz());
+    }
+
+    public Settings settings() {
+        return settings;
+    }
+
+    /** Forgets the past. */
+    public void reset() {
+        position.reset();
+        smoothedQ = null;
+        anchor = null;
+        lastMs = Long.MIN_VALUE;
+    }
+
+    /** The smoothed pose for a raw pose at {@code timeMs}. */
+    public Pose smooth(Pose raw, long timeMs) {
+        if (!settings.enabled()) {
+            return raw;
+        }
+        if (lastMs != Long.MIN_VALUE && timeMs - lastMs > settings.resetAfterMs()) {
+            reset();
+        }
+        lastMs = timeMs;
+        if (anchor == null) {
+            // World coordinates are large: the filter works on offsets from the first position
+            // (exact in double), which keeps its arithmetic at millimetre scale.
+            anchor = raw.position();
+        }
+        Vec3 off = raw.position().minus(anchor);
+        double[] p = position.filter(new double[] {off.x(), off.y(), off.z()}, timeMs);
+
+        Quaterniond q = raw.rotation().toJoml().normalize();
+        if (smoothedQ == null) {
+            smoothedQ = new Quaterniond(q);
+            lastRawQ = new Quaterniond(q);
+            angularSpeed = 0;
+            lastRotMs = timeMs;
+        } else if (timeMs > lastRotMs) {
+            double dt = (timeMs - lastRotMs) / 1000.0;
+            lastRotMs = timeMs;
+            double rawSpeed = angleBetween(lastRawQ, q) / dt;
+            angularSpeed += OneEuroFilter.alpha(settings.dCutoffHz(), dt) * (rawSpeed - angularSpeed);
+            double a = OneEuroFilter.alpha(settings.rotMinCutoffHz() + settings.rotBeta() * angularSpeed, dt);
+            if (smoothedQ.dot(q) < 0) {
+                q.set(-q.x, -q.y, -q.z, -q.w);
+            }
+            smoothedQ.slerp(q, a).normalize();
+            lastRawQ = new Quaterniond(q);
+        }
+        return new Pose(anchor.plus(new Vec3(p[0], p[1], p[2])), Quat.of(smoothedQ));
+    }
+
+    private static double angleBetween(Quaterniond a, Quaterniond b) {
+        double d = Math.abs(a.dot(b));
+        return 2 * Math.acos(Math.min(1, d));
+    }
+}
