@@ -1,0 +1,87 @@
+package org.indoorar.app.cli.scene;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import org.indoorar.app.cli.ExitCodes;
+import org.indoorar.app.cli.UserError;
+import org.indoorar.scene.vrml.ConversionReport;
+import org.indoorar.scene.vrml.ConvertOptions;
+import org.indoorar.scene.vrml.VrmlException;
+import org.indoorar.scene.vrml.VrmlToGltf;
+import org.indoorar.scene.vrml.VrmlWarning;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code indoorar convert IN.wrl OUT.glb}: VRML97 to glTF 2.0 binary. */
+@Command(name = "convert", mixinStandardHelpOptions = true,
+        description = {"Convert a VRML97 file (.wrl, '#VRML V2.0 utf8') to glTF 2.0 binary (.glb).",
+                "DEF names become glTF node names (the element ids). Inline files are read relative",
+                "to the file naming them. What cannot be converted (Script, EXTERNPROTO, ROUTE, Text...)",
+                "is listed as warnings on stderr. A bad file exits 2 with file:line:column."})
+public final class ConvertCommand implements Callable<Integer> {
+
+    @Parameters(index = "0", paramLabel = "IN.wrl", description = "The VRML97 file.")
+    Path in;
+
+    @Parameters(index = "1", paramLabel = "OUT.glb", description = "The glTF binary to write (replaced atomically).")
+    Path out;
+
+    @Option(names = "--origin", paramLabel = "X,Y,Z", split = ",",
+            description = {"Model-frame point (metres) subtracted before coordinates become floats.",
+                    "Default: 0,0,0, or the floor of the bounding box's corner when the model lies",
+                    "farther than 20 km from its origin (world coordinates)."})
+    double[] origin;
+
+    @Option(names = "--crs", paramLabel = "CRS", description = "World CRS recorded beside the origin, e.g. EPSG:32188.")
+    String crs;
+
+    @Option(names = "--no-inline", description = "Do not read Inline files.")
+    boolean noInline;
+
+    @Option(names = {"-q", "--quiet"}, description = "Do not print warnings.")
+    boolean quiet;
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() throws IOException {
+        if (!Files.isRegularFile(in)) {
+            throw new UserError(in + ": no such file");
+        }
+        if (origin != null && origin.length != 3) {
+            throw new UserError("--origin needs three numbers X,Y,Z, got " + origin.length);
+        }
+        PrintWriter err = spec.commandLine().getErr();
+        long t0 = System.nanoTime();
+        ConversionReport r;
+        try {
+            r = VrmlToGltf.convert(in, out, new ConvertOptions(origin, crs, !noInline));
+        } catch (VrmlException e) {
+            throw new UserError(e.getMessage(), e);
+        }
+        if (!quiet) {
+            for (VrmlWarning w : r.warnings()) {
+                err.println("warning: " + w);
+            }
+        }
+        double s = (System.nanoTime() - t0) / 1e9;
+        PrintWriter o = spec.commandLine().getOut();
+        o.printf("%s: %d triangles, %d line segments, %d points, %d shapes, %d named nodes, origin %s,%s,%s (%.2f s)%n",
+                out, r.triangles(), r.segments(), r.points(), r.shapes(), r.namedNodes().size(),
+                plain(r.origin()[0]), plain(r.origin()[1]), plain(r.origin()[2]), s);
+        o.flush();
+        err.flush();
+        return ExitCodes.OK;
+    }
+
+    static String plain(double d) {
+        return d == Math.rint(d) && Math.abs(d) < 1e15 ? Long.toString((long) d) : Double.toString(d);
+    }
+}

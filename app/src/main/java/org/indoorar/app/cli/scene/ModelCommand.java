@@ -1,0 +1,10 @@
+package org.indoorar.app.cli.scene;
+
+import picocli.CommandLine.Command;
+
+/** {@code indoorar model}: tools for 3D models (.glb). */
+@Command(name = "model", mixinStandardHelpOptions = true,
+        description = "Inspect 3D models (glTF 2.0 binary, .glb).",
+        subcommands = {ModelInfoCommand.class, ModelPlaceCommand.class})
+public final class ModelCommand {
+}

@@ -1,0 +1,65 @@
+package org.indoorar.app.cli.scene;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.indoorar.app.cli.ExitCodes;
+import org.indoorar.app.cli.UserError;
+import org.indoorar.gltf.GlbFile;
+import org.indoorar.gltf.Origin;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code indoorar model info FILE.glb}: named nodes, triangle count, bounds. */
+@Command(name = "info", mixinStandardHelpOptions = true,
+        description = {"Print a .glb's origin, triangle count, bounds (site-local and world) and named nodes",
+                "(the element ids), one per line."})
+public final class ModelInfoCommand implements Callable<Integer> {
+
+    @Parameters(paramLabel = "FILE.glb", description = "The glTF binary.")
+    Path file;
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() {
+        if (!Files.isRegularFile(file)) {
+            throw new UserError(file + ": no such file");
+        }
+        GlbFile g;
+        try {
+            g = GlbFile.read(file);
+        } catch (IOException e) {
+            throw new UserError(e.getMessage(), e);
+        }
+        PrintWriter o = spec.commandLine().getOut();
+        Origin or = g.origin();
+        o.println("file: " + file);
+        o.println("origin: E " + ConvertCommand.plain(or.easting()) + ", N " + ConvertCommand.plain(or.northing())
+                + ", H " + ConvertCommand.plain(or.height()) + (or.crs() == null ? "" : " (" + or.crs() + ")"));
+        o.println("triangles: " + g.triangleCount());
+        if (g.min() == null) {
+            o.println("bounds: none (no geometry)");
+        } else {
+            double[] a = g.min();
+            double[] b = g.max();
+            o.println(String.format(Locale.ROOT, "bounds (site, m): x %.3f .. %.3f, y %.3f .. %.3f, z %.3f .. %.3f",
+                    a[0], b[0], a[1], b[1], a[2], b[2]));
+            o.println(String.format(Locale.ROOT, "bounds (world, m): E %.3f .. %.3f, N %.3f .. %.3f, H %.3f .. %.3f",
+                    or.easting() + a[0], or.easting() + b[0], or.northing() - b[2], or.northing() - a[2],
+                    or.height() + a[1], or.height() + b[1]));
+        }
+        o.println("named nodes: " + g.namedNodes().size());
+        for (String n : g.namedNodes()) {
+            o.println("  " + n);
+        }
+        o.flush();
+        return ExitCodes.OK;
+    }
+}

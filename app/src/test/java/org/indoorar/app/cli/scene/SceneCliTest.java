@@ -1,0 +1,69 @@
+package org.indoorar.app.cli.scene;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.indoorar.app.cli.CliRun;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class SceneCliTest {
+
+    @TempDir
+    Path dir;
+
+    @Test
+    void convertThenInfo() throws Exception {
+        Path wrl = dir.resolve("room.wrl");
+        Files.writeString(wrl, """
+                #VRML V2.0 utf8
+                DEF Room_7 Transform { translation 1 0 -2 children [
+                  DEF Wall_7N Shape { geometry Box { size 4 3 0.2 } }
+                  Script { url "x.js" } ] }
+                """);
+        Path glb = dir.resolve("room.glb");
+        CliRun r = CliRun.of("convert", wrl.toString(), glb.toString(), "--crs", "EPSG:32188");
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).contains("12 triangles").contains("2 named nodes");
+        assertThat(r.err()).contains("warning: ").contains("room.wrl:4:3: Script not run");
+
+        CliRun info = CliRun.of("model", "info", glb.toString());
+        assertThat(info.exitCode()).as(info.err()).isZero();
+        assertThat(info.out()).contains("triangles: 12")
+                .contains("bounds (site, m): x -1.000 .. 3.000, y -1.500 .. 1.500, z -2.100 .. -1.900")
+                .contains("origin: E 0, N 0, H 0 (EPSG:32188)")
+                .contains("  Room_7\n").contains("  Wall_7N\n");
+    }
+
+    @Test
+    void badVrmlExitsTwoWithThePlace() throws Exception {
+        Path wrl = dir.resolve("bad.wrl");
+        Files.writeString(wrl, "#VRML V2.0 utf8\nShape { geometry Box { size 1 1 } }\n");
+        Path glb = dir.resolve("bad.glb");
+        Files.writeString(glb, "previous");
+        CliRun r = CliRun.of("convert", wrl.toString(), glb.toString());
+        assertThat(r.exitCode()).isEqualTo(2);
+        assertThat(r.err().trim()).isEqualTo("indoorar convert: " + wrl + ":2:33: expected a number for Box.size (3 numbers) "
+                + "but found '}'");
+        assertThat(Files.readString(glb)).isEqualTo("previous");
+        assertThat(CliRun.of("convert", dir.resolve("missing.wrl").toString(), glb.toString()).exitCode()).isEqualTo(2);
+        CliRun info = CliRun.of("model", "info", wrl.toString());
+        assertThat(info.exitCode()).isEqualTo(2);
+        assertThat(info.err()).contains("not a glTF binary");
+    }
+
+    @Test
+    void placeWritesThePlacementBesideTheModel() throws Exception {
+        Path model = dir.resolve("b.glb");
+        Files.writeString(model, "x");
+        CliRun r = CliRun.of("model", "place", model.toString(), "--model-a", "0,0,0", "--model-b", "10,0,-4",
+                "--world-a", "297000,5039000,20", "--world-b", "296996,5039010,20");
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).contains("rotation 90.000000 deg, scale 1.000000000");
+        org.indoorar.scene.place.Placement p = org.indoorar.scene.place.Placement.load(model);
+        assertThat(p.toWorld(10, 0, -4)[1]).isCloseTo(5039010, org.assertj.core.api.Assertions.within(1e-6));
+        assertThat(CliRun.of("model", "place", model.toString(), "--model-a", "0,0", "--model-b", "1,0,0",
+                "--world-a", "0,0,0", "--world-b", "1,0,0").exitCode()).isEqualTo(2);
+    }
+}
