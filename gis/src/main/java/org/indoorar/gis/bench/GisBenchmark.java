@@ -42,7 +42,7 @@ public final class GisBenchmark {
     /** Times of one benchmark, milliseconds (medians), with what was made. */
     public record Result(int footprints, int runs, double readMs, double transformMs, double buildingsMs,
                          double extrudeMs, double mapMs, double pngMs, long triangles, int mapWidth, int mapHeight,
-                         long fileBytes) {
+                         long fileBytes, double extrudeMinMs, double mapMinMs) {
 
         /** Read + transform + buildings + extrude, ms. */
         public double pipelineMs() {
@@ -56,12 +56,12 @@ public final class GisBenchmark {
                     "read GeoJSON:            %8.1f ms",
                     "transform to EPSG:32188: %8.1f ms",
                     "make buildings:          %8.1f ms",
-                    "extrude:                 %8.1f ms  (%d triangles; goal <= 2000 ms)",
+                    "extrude:                 %8.1f ms  (fastest run %.1f ms; %d triangles; goal <= 2000 ms)",
                     "read+transform+extrude:  %8.1f ms",
-                    "map %dx%d:             %8.1f ms  (goal <= 200 ms)",
+                    "map %dx%d:             %8.1f ms  (fastest run %.1f ms; goal <= 200 ms)",
                     "PNG encoding:            %8.1f ms"),
-                    footprints, fileBytes / 1e6, runs, readMs, transformMs, buildingsMs, extrudeMs, triangles,
-                    pipelineMs(), mapWidth, mapHeight, mapMs, pngMs);
+                    footprints, fileBytes / 1e6, runs, readMs, transformMs, buildingsMs, extrudeMs, extrudeMinMs,
+                    triangles, pipelineMs(), mapWidth, mapHeight, mapMs, mapMinMs, pngMs);
         }
     }
 
@@ -193,7 +193,8 @@ public final class GisBenchmark {
         MapRenderer.writePng(img, workDir.resolve("gis-bench-map.png"));
         long p1 = System.nanoTime();
         return new Result(footprints, runs, median(read), median(transform), median(make), median(extrude),
-                median(map), ms(p0, p1), triangles, mapSize, mapSize, Files.size(file));
+                median(map), ms(p0, p1), triangles, mapSize, mapSize, Files.size(file),
+                Arrays.stream(extrude).min().orElse(0), Arrays.stream(map).min().orElse(0));
     }
 
     private static double ms(long a, long b) {

@@ -99,6 +99,23 @@ class MapRendererTest {
     }
 
     @Test
+    void courtyardsStayOpenAndOverlapsStayFilled() throws Exception {
+        WKTReader r = new WKTReader();
+        // A courtyard building given clockwise with a counter-clockwise hole, and two overlapping squares.
+        Geometry court = r.read("POLYGON ((0 0, 0 100, 100 100, 100 0, 0 0), (40 40, 60 40, 60 60, 40 60, 40 40))");
+        Geometry a = r.read("POLYGON ((200 0, 300 0, 300 100, 200 100, 200 0))");
+        Geometry b = r.read("POLYGON ((250 50, 350 50, 350 150, 250 150, 250 50))");
+        MapScene s = MapScene.of(List.of(new MapLayer("b", List.of(court, a, b), LayerStyle.BUILDINGS)));
+        MapView v = new MapView(175, 75, 1, 0, 400, 200);
+        BufferedImage img = MapRenderer.renderImage(s, v);
+        Color bg = s.background();
+        assertThat(near(img.getRGB(25 + 20, 100 - 20), LayerStyle.BUILDINGS.fill())).isTrue(); // (20, 95)... in the ring
+        assertThat(near(img.getRGB(25 + 50, 100 + 25), bg)).as("hole").isTrue();         // world (50, 50)
+        assertThat(near(img.getRGB(25 + 275, 100 + 0), LayerStyle.BUILDINGS.fill())).as("overlap").isTrue(); // world (275, 75)
+        assertThat(near(img.getRGB(25 + 150, 100), bg)).isTrue();
+    }
+
+    @Test
     void scaleBarIsARoundLength() {
         assertThat(MapRenderer.scaleBarMetres(new MapView(E, N, 0.5, 0, 1000, 800))).isEqualTo(100.0);
         assertThat(MapRenderer.scaleBarMetres(new MapView(E, N, 2.7, 0, 1000, 800))).isEqualTo(500.0);
