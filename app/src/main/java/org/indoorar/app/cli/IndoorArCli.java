@@ -21,6 +21,11 @@ import picocli.CommandLine.Command;
                 org.indoorar.app.cli.library.LibraryCommand.class,
                 org.indoorar.app.cli.configure.ConfigureCommand.class,
                 org.indoorar.app.cli.bench.BenchCommand.class,
+                org.indoorar.app.cli.scene.ConvertCommand.class,
+                org.indoorar.app.cli.scene.ModelCommand.class,
+                org.indoorar.app.cli.gis.GisCommand.class,
+                org.indoorar.app.cli.video.CalibrateCommand.class,
+                org.indoorar.app.cli.video.SynthVideoCommand.class,
                 CommandLine.HelpCommand.class,
         })
 public final class IndoorArCli implements Runnable {

@@ -6,6 +6,7 @@ import picocli.CommandLine.Command;
 @Command(name = "bench", mixinStandardHelpOptions = true,
         description = "Run a benchmark and print its figures (times, accuracy, memory).",
         subcommands = {
+                org.indoorar.app.cli.gis.GisBenchCommand.class,
         })
 public final class BenchCommand {
 }
