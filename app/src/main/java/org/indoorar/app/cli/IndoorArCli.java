@@ -24,6 +24,8 @@ import picocli.CommandLine.Command;
                 org.indoorar.app.cli.scene.ConvertCommand.class,
                 org.indoorar.app.cli.scene.ModelCommand.class,
                 org.indoorar.app.cli.gis.GisCommand.class,
+                org.indoorar.app.cli.video.CalibrateCommand.class,
+                org.indoorar.app.cli.video.SynthVideoCommand.class,
                 CommandLine.HelpCommand.class,
         })
 public final class IndoorArCli implements Runnable {

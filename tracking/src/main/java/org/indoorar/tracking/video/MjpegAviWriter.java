@@ -69,6 +69,8 @@ public final class MjpegAviWriter implements AutoCloseable {
             deleteTemp();
             throw new VideoException(target + ": OpenCV cannot write an MJPEG AVI there");
         }
+        // OpenCV's MJPEG writer takes the quality through set(), not through the open parameters
+        writer.set(Videoio.VIDEOWRITER_PROP_QUALITY, quality);
     }
 
     /** Appends one frame (8-bit, BGR or grey, of the writer's size). */

@@ -1,0 +1,58 @@
+package org.indoorar.tracking.synth;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.function.IntConsumer;
+import org.indoorar.tracking.io.PoseCsvWriter;
+import org.indoorar.tracking.video.MjpegAviWriter;
+
+/**
+ * Writes a synthetic recording to files: the frames as an MJPEG AVI and the exact camera poses as
+ * a pose CSV (one row per frame; {@code markers} lists the markers wholly in the frame). Both files
+ * are written through temporary files and appear only when complete.
+ */
+public final class SynthVideoFiles {
+
+    private SynthVideoFiles() {
+    }
+
+    /**
+     * Renders and writes every frame of {@code video}.
+     *
+     * @param quality  JPEG quality 1..100 of the AVI
+     * @param progress told the number of frames done after each frame (for a progress line)
+     * @return the number of frames written
+     */
+    public static int write(SyntheticVideo video, Path avi, Path truthCsv, int quality, IntConsumer progress)
+            throws IOException {
+        int n = video.frameCount();
+        MjpegAviWriter out = new MjpegAviWriter(avi, video.width(), video.height(), video.fps(), quality);
+        PoseCsvWriter csv;
+        try {
+            csv = new PoseCsvWriter(truthCsv);
+        } catch (IOException | RuntimeException e) {
+            out.abort();
+            throw e;
+        }
+        boolean ok = false;
+        try {
+            for (int i = 0; i < n; i++) {
+                SyntheticFrame f = video.render(i);
+                out.write(f.frame().image());
+                csv.write(f.truth());
+                f.frame().release();
+                progress.accept(i + 1);
+            }
+            ok = true;
+        } finally {
+            if (ok) {
+                out.close();
+                csv.close();
+            } else {
+                out.abort();
+                csv.abort();
+            }
+        }
+        return n;
+    }
+}
