@@ -50,7 +50,7 @@ public final class EdgeCornerRefiner {
      */
     public record Settings(double maxSearchPx, double maxSearchBitShare, double endMargin,
                            double minContrast, int passes) {
-        public static final Settings DEFAULT = new Settings(2.5, 0.45, 0.12, 20, 2);
+        public static final Settings DEFAULT = new Settings(3.0, 0.45, 0.08, 20, 2);
 
         public Settings {
             if (!(maxSearchPx > 0) || !(maxSearchBitShare > 0) || !(endMargin >= 0 && endMargin < 0.5)
@@ -128,7 +128,7 @@ public final class EdgeCornerRefiner {
         double[] corners = rough.corners();
         double rms = Double.NaN;
         for (int pass = 0; pass < settings.passes(); pass++) {
-            double halfWidth = pass == 0 ? search : Math.min(search, 1.5);
+            double halfWidth = search;
             Fit fit = fitOnce(patch, corners, halfWidth, lens);
             if (fit == null) {
                 return new Result(rough, false, Double.NaN);

@@ -79,7 +79,7 @@ public final class WorldPoseSolver {
     }
 
     private WorldFix single(JointPoseEstimator.Observation o) {
-        Pose user = o.marker().userInWorld(o.pose().matrix(), library.trackingScale());
+        Pose user = entry(o).userInWorld(o.pose().matrix(), library.trackingScale());
         return new WorldFix(user, List.of(o.marker().markerId()), List.of(), WorldFix.Method.SINGLE,
                 o.pose().reprojectionErrorPx(), Map.of(o.marker().markerId(), o.pose()));
     }
@@ -87,7 +87,7 @@ public final class WorldPoseSolver {
     private WorldFix mean(List<JointPoseEstimator.Observation> obs) {
         List<Pose> poses = new ArrayList<>();
         for (JointPoseEstimator.Observation o : obs) {
-            poses.add(o.marker().userInWorld(o.pose().matrix(), library.trackingScale()));
+            poses.add(entry(o).userInWorld(o.pose().matrix(), library.trackingScale()));
         }
         double[] xs = poses.stream().mapToDouble(p -> p.position().x()).sorted().toArray();
         double[] ys = poses.stream().mapToDouble(p -> p.position().y()).sorted().toArray();
@@ -137,6 +137,11 @@ public final class WorldPoseSolver {
         Pose user = new Pose(median.plus(new Vec3(dx / n, dy / n, dz / n)),
                 new Quat(qw / qn, qx / qn, qy / qn, qz / qn));
         return new WorldFix(user, used, outliers, WorldFix.Method.MEAN, Math.sqrt(ss / n), markerPoses);
+    }
+
+    /** The library's entry for an observed marker (the library is the authority on adjustments). */
+    private MarkerEntry entry(JointPoseEstimator.Observation o) {
+        return library.byId(o.marker().markerId()).orElse(o.marker());
     }
 
     private static double median(double[] sorted) {

@@ -97,8 +97,19 @@ public final class PnP {
         Mat rv = rvec(t);
         Mat tv = tvec(t);
         org.opencv.core.MatOfPoint2f proj = new org.opencv.core.MatOfPoint2f();
-        Calib3d.projectPoints(new org.opencv.core.MatOfPoint3f(toFloat(obj)), rv, tv, k,
-                new org.opencv.core.MatOfDouble(d), proj);
+        // The distortion goes in as values: OpenCV's Java MatOfDouble(Mat) view of a 1xN Mat is
+        // silently ignored by projectPoints (measured: the projection equals the undistorted one).
+        double[] dist = new double[(int) d.total()];
+        if (dist.length > 0) {
+            d.get(0, 0, dist);
+        }
+        Mat obj32 = toFloat(obj);
+        org.opencv.core.MatOfPoint3f objPts = new org.opencv.core.MatOfPoint3f(obj32);
+        org.opencv.core.MatOfDouble distM = new org.opencv.core.MatOfDouble(dist);
+        Calib3d.projectPoints(objPts, rv, tv, k, distM, proj);
+        obj32.release();
+        objPts.release();
+        distM.release();
         float[] p = new float[xy.length];
         proj.get(0, 0, p);
         double[] out = new double[xy.length / 2];

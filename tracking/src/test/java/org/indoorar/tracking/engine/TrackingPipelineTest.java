@@ -1,0 +1,98 @@
+package org.indoorar.tracking.engine;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import org.indoorar.config.geom.Pose;
+import org.indoorar.config.library.MarkerLibrary;
+import org.indoorar.tracking.OpenCvNatives;
+import org.indoorar.tracking.synth.SyntheticFrame;
+import org.indoorar.tracking.video.Frame;
+import org.junit.jupiter.api.Test;
+import org.opencv.core.CvType;
+import org.opencv.core.Mat;
+import org.opencv.core.Scalar;
+
+class TrackingPipelineTest {
+
+    private static Frame blank(int index, long timeMs) {
+        OpenCvNatives.load();
+        return new Frame(index, timeMs, new Mat(480, 640, CvType.CV_8UC3, new Scalar(128, 128, 128)));
+    }
+
+    @Test
+    void withoutMarkersTheStateHoldsTheLastPoseThenSaysLostAndReacquiresWithAFreshSmoother() {
+        MarkerLibrary lib = WorldScenes.wallOf(0.45, 3, 7);
+        Pose cam = WorldScenes.camera(1.8, 20, 0);
+        TrackingPipeline.Settings settings = TrackingPipeline.Settings.DEFAULT.withLostAfterMs(500);
+        try (TrackingPipeline p = new TrackingPipeline(lib, WorldScenes.VGA, settings)) {
+            Frame empty0 = blank(0, 0);
+            FrameResult r0 = p.process(empty0);
+            empty0.release();
+            assertThat(r0.state()).isEqualTo(TrackingState.SEARCHING);
+            assertThat(r0.heldPose()).isNull();
+            assertThat(r0.pose().tracked()).isFalse();
+
+            SyntheticFrame f = WorldScenes.render(lib, cam, 1, 100);
+            FrameResult r1 = p.process(f.frame());
+            f.frame().release();
+            assertThat(r1.state()).isEqualTo(TrackingState.TRACKING);
+            assertThat(r1.pose().tracked()).isTrue();
+            assertThat(r1.pose().markers()).containsExactlyInAnyOrder(3, 7);
+            assertThat(r1.pose().pose().position().distance(cam.position())).isLessThan(0.01);
+            Pose held = r1.heldPose();
+
+            Frame e2 = blank(2, 300);
+            FrameResult r2 = p.process(e2);
+            e2.release();
+            assertThat(r2.state()).isEqualTo(TrackingState.HOLDING);
+            assertThat(r2.pose().tracked()).isFalse();
+            assertThat(r2.heldPose()).isEqualTo(held);
+
+            Frame e3 = blank(3, 700);
+            FrameResult r3 = p.process(e3);
+            e3.release();
+            assertThat(r3.state()).isEqualTo(TrackingState.LOST);
+            assertThat(r3.heldPose()).isEqualTo(held);
+
+            // Back from lost at a new place: the smoother restarts there (no lag toward the old pose).
+            Pose moved = WorldScenes.camera(2.4, -15, 2);
+            SyntheticFrame g = WorldScenes.render(lib, moved, 4, 800);
+            FrameResult r4 = p.process(g.frame());
+            g.frame().release();
+            assertThat(r4.state()).isEqualTo(TrackingState.TRACKING);
+            assertThat(r4.pose().pose().position().distance(moved.position())).isLessThan(0.01);
+        }
+    }
+
+    @Test
+    void aFrameOfAnotherSizeThanTheIntrinsicsIsAClearError() {
+        MarkerLibrary lib = WorldScenes.wallOf(0.45, 3);
+        try (TrackingPipeline p = new TrackingPipeline(lib, WorldScenes.VGA)) {
+            OpenCvNatives.load();
+            Frame big = new Frame(5, 0, new Mat(720, 1280, CvType.CV_8UC3, new Scalar(0)));
+            try {
+                assertThatThrownBy(() -> p.process(big)).isInstanceOf(IllegalArgumentException.class)
+                        .hasMessageContaining("1280x720").hasMessageContaining("640x480");
+            } finally {
+                big.release();
+            }
+        }
+    }
+
+    @Test
+    void theStageTimesAreMeasuredAndNonLibraryMarkersAreReportedButNotUsed() {
+        MarkerLibrary rendered = WorldScenes.wallOf(0.45, 3, 7);
+        MarkerLibrary known = new MarkerLibrary(rendered.crs(), rendered.dictionary(), java.util.List.of(rendered.get(0)));
+        SyntheticFrame f = WorldScenes.render(rendered, WorldScenes.camera(1.8, 10, 0), 0, 0);
+        try (TrackingPipeline p = new TrackingPipeline(known, WorldScenes.VGA)) {
+            FrameResult r = p.process(f.frame());
+            assertThat(r.detections()).extracting(d -> d.markerId()).containsExactlyInAnyOrder(3, 7);
+            assertThat(r.pose().markers()).containsExactly(3);
+            assertThat(r.times().detectMs()).isPositive();
+            assertThat(r.times().totalMs()).isGreaterThanOrEqualTo(r.times().detectMs());
+        } finally {
+            f.frame().release();
+        }
+    }
+}
