@@ -1,0 +1,66 @@
+package org.indoorar.scene.render;
+
+import static org.junit.jupiter.api.Assertions.fail;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Assumptions;
+
+/**
+ * Starts an offscreen renderer for a test class: skips the class (JUnit assumption) when no
+ * OpenGL context can be made, or fails it when {@code -Dindoorar.requireGl=true}.
+ */
+public final class GlTestSupport {
+
+    private GlTestSupport() {
+    }
+
+    public static OffscreenRenderer startOrSkip(int w, int h) {
+        try {
+            return OffscreenRenderer.start(w, h);
+        } catch (GlUnavailableException e) {
+            if (Boolean.getBoolean("indoorar.requireGl")) {
+                fail("OpenGL required (indoorar.requireGl=true) but unavailable: " + e.getMessage(), e);
+            }
+            Assumptions.abort("no OpenGL context (run under xvfb-run): " + e.getMessage());
+            return null;
+        }
+    }
+
+    /** Saves an image under target/render-tests/ for a person to look at. */
+    public static Path save(BufferedImage img, String name) {
+        try {
+            Path dir = Path.of("target", "render-tests");
+            Files.createDirectories(dir);
+            Path f = dir.resolve(name + ".png");
+            ImageIO.write(img, "png", f.toFile());
+            return f;
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    /** The colour at a pixel as {r, g, b} in 0..255. */
+    public static int[] rgb(BufferedImage img, int x, int y) {
+        int c = img.getRGB(x, y);
+        return new int[] {(c >> 16) & 0xff, (c >> 8) & 0xff, c & 0xff};
+    }
+
+    /** Counts the pixels whose colour is within {@code tol} of (r, g, b) on every channel. */
+    public static int count(BufferedImage img, int r, int g, int b, int tol) {
+        int n = 0;
+        for (int y = 0; y < img.getHeight(); y++) {
+            for (int x = 0; x < img.getWidth(); x++) {
+                int[] c = rgb(img, x, y);
+                if (Math.abs(c[0] - r) <= tol && Math.abs(c[1] - g) <= tol && Math.abs(c[2] - b) <= tol) {
+                    n++;
+                }
+            }
+        }
+        return n;
+    }
+}
