@@ -35,14 +35,15 @@ import org.locationtech.jts.geom.Geometry;
  * {@code indoorar bench gis}: generates N footprints (star-shaped polygons of 6 to 24 vertices on a
  * 60 m grid around Montreal, one in ten with a courtyard), writes them as WGS 84 GeoJSON, then
  * times reading, transforming to MTM 8, making buildings, extruding, and drawing a 2000 x 2000
- * map of them. Each step runs {@code runs} times after one warm-up; the median is reported.
+ * map of them. Each step runs {@code runs} times after one warm-up (the map after
+ * {@value #MAP_WARMUP}); medians and fastest runs are reported, and the map's first, cold draw.
  */
 public final class GisBenchmark {
 
     /** Times of one benchmark, milliseconds (medians), with what was made. */
     public record Result(int footprints, int runs, double readMs, double transformMs, double buildingsMs,
                          double extrudeMs, double mapMs, double pngMs, long triangles, int mapWidth, int mapHeight,
-                         long fileBytes, double extrudeMinMs, double mapMinMs) {
+                         long fileBytes, double extrudeMinMs, double mapMinMs, double mapColdMs) {
 
         /** Read + transform + buildings + extrude, ms. */
         public double pipelineMs() {
@@ -58,12 +59,15 @@ public final class GisBenchmark {
                     "make buildings:          %8.1f ms",
                     "extrude:                 %8.1f ms  (fastest run %.1f ms; %d triangles; goal <= 2000 ms)",
                     "read+transform+extrude:  %8.1f ms",
-                    "map %dx%d:             %8.1f ms  (fastest run %.1f ms; goal <= 200 ms)",
+                    "map %dx%d:             %8.1f ms  (fastest run %.1f ms; goal <= 200 ms; first, cold draw %.1f ms)",
                     "PNG encoding:            %8.1f ms"),
                     footprints, fileBytes / 1e6, runs, readMs, transformMs, buildingsMs, extrudeMs, extrudeMinMs,
-                    triangles, pipelineMs(), mapWidth, mapHeight, mapMs, mapMinMs, pngMs);
+                    triangles, pipelineMs(), mapWidth, mapHeight, mapMs, mapMinMs, mapColdMs, pngMs);
         }
     }
+
+    /** Untimed map draws before the timed ones: a map panel redraws all the time, so the drawing code is compiled. */
+    static final int MAP_WARMUP = 5;
 
     private GisBenchmark() {
     }
@@ -180,10 +184,15 @@ public final class GisBenchmark {
         MapScene scene = MapScene.of(List.of(new MapLayer("buildings", footprintsGeom, LayerStyle.BUILDINGS)));
         MapView view = MapView.fit(scene.bounds(), mapSize, mapSize, 20);
         BufferedImage img = null;
-        for (int r = -1; r < runs; r++) {
+        double cold = 0;
+        progress.accept("drawing the map (" + MAP_WARMUP + " warm-up draws, then " + runs + " timed)");
+        for (int r = -MAP_WARMUP; r < runs; r++) {
             long t0 = System.nanoTime();
             img = MapRenderer.renderImage(scene, view);
             long t1 = System.nanoTime();
+            if (r == -MAP_WARMUP) {
+                cold = ms(t0, t1);
+            }
             if (r >= 0) {
                 map[r] = ms(t0, t1);
             }
@@ -194,7 +203,7 @@ public final class GisBenchmark {
         long p1 = System.nanoTime();
         return new Result(footprints, runs, median(read), median(transform), median(make), median(extrude),
                 median(map), ms(p0, p1), triangles, mapSize, mapSize, Files.size(file),
-                Arrays.stream(extrude).min().orElse(0), Arrays.stream(map).min().orElse(0));
+                Arrays.stream(extrude).min().orElse(0), Arrays.stream(map).min().orElse(0), cold);
     }
 
     private static double ms(long a, long b) {

@@ -27,9 +27,9 @@ import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code indoorar gis extrude FILE... --out campus.glb}: buildings to closed meshes in one .glb. */
 @Command(name = "extrude", mixinStandardHelpOptions = true,
-        description = {"Extrude building footprints to closed 3D meshes (walls, roof, floor) at their base level,",
-                "lay blocks on the ground, place point objects, and write one .glb in the site CRS",
-                "(positions relative to a site origin recorded in double precision)."})
+        description = {"Extrude buildings to closed 3D meshes and write one .glb.",
+                "Walls, roof and floor at each building's base level; blocks laid on the ground; point objects placed.",
+                "Positions are relative to a site origin recorded in double precision with the site CRS."})
 public final class GisExtrudeCommand implements Callable<Integer> {
 
     @Spec

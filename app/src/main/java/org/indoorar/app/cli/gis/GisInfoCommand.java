@@ -22,9 +22,9 @@ import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code indoorar gis info FILE...}: the layers of GIS files. */
 @Command(name = "info", mixinStandardHelpOptions = true,
-        description = {"Show the layers of GeoPackage (.gpkg) and GeoJSON (.geojson) files:",
-                "CRS, feature count and geometry types, bounds (also in the site CRS), attribute names,",
-                "the role each layer would have (buildings, blocks, points, floor plan) and any bad features."})
+        description = {"Show the layers of GIS files (.gpkg, .geojson).",
+                "For each layer: CRS, feature count and geometry types, bounds (also in the site CRS),",
+                "attribute names, the role it would have (buildings, blocks, points, floor plan) and any bad features."})
 public final class GisInfoCommand implements Callable<Integer> {
 
     @Spec
