@@ -1,0 +1,110 @@
+package org.indoorar.app.cli.gis;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.awt.AWTError;
+import java.awt.Color;
+import java.awt.GraphicsEnvironment;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import org.indoorar.app.cli.CliRun;
+import org.indoorar.gis.map.LayerStyle;
+import org.indoorar.gis.map.MapScene;
+import org.indoorar.gltf.GlbFile;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The gis commands run in-process on small generated layers. */
+class GisCliTest {
+
+    @TempDir
+    Path dir;
+
+    /** Two buildings in MTM 8: H (40 x 40 m, 52 m high) and a courtyard building with 6 storeys. */
+    private Path layers() throws Exception {
+        Path p = dir.resolve("campus.geojson");
+        Files.writeString(p, """
+                {"type": "FeatureCollection", "name": "buildings",
+                 "crs": {"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::32188"}},
+                 "features": [
+                  {"type": "Feature", "id": "H", "properties": {"name": "Hall", "height": 52},
+                   "geometry": {"type": "Polygon", "coordinates": [[[298600,5039700],[298640,5039700],[298640,5039740],[298600,5039740],[298600,5039700]]]}},
+                  {"type": "Feature", "id": "C", "properties": {"name": "Court", "building:levels": 6},
+                   "geometry": {"type": "Polygon", "coordinates": [[[298700,5039700],[298760,5039700],[298760,5039760],[298700,5039760],[298700,5039700]],
+                     [[298720,5039720],[298720,5039740],[298740,5039740],[298740,5039720],[298720,5039720]]]}}
+                 ]}
+                """);
+        return p;
+    }
+
+    @Test
+    void infoListsLayerCrsCountBoundsAttributes() throws Exception {
+        CliRun r = CliRun.of("gis", "info", layers().toString());
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).contains("layer 'buildings'", "crs:        EPSG:32188", "features:   2 (2 Polygon)",
+                "x 298600.000 .. 298760.000, y 5039700.000 .. 5039760.000", "attributes: name, height, building:levels",
+                "role:       buildings");
+    }
+
+    @Test
+    void extrudeWritesAGlbAndSaysWhereHeightsCameFrom() throws Exception {
+        Path glb = dir.resolve("campus.glb");
+        CliRun r = CliRun.of("gis", "extrude", layers().toString(), "--out", glb.toString(), "--floor-height", "4");
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).contains("2 buildings", "heights: 1 from 'height', 1 from 'building:levels' x 4.00 m, 0 default");
+        GlbFile g = GlbFile.read(glb);
+        assertThat(g.namedNodes()).contains("H", "C");
+        assertThat(g.origin().easting()).isEqualTo(298600.0);
+        assertThat(g.origin().northing()).isEqualTo(5039700.0);
+        assertThat(g.max()[1]).isEqualTo(52.0); // the tallest roof, metres above the origin
+        // H: 4 walls x 2 + roof 2 + floor 2 = 12; C: 8 walls x 2 + roof 8 + floor 8 = 32.
+        assertThat(g.triangleCount()).isEqualTo(44);
+    }
+
+    @Test
+    void badInputExitsTwoWithOneLine() throws Exception {
+        Path broken = dir.resolve("broken.geojson");
+        Files.writeString(broken, "{\"type\": \"FeatureCollection\",\n \"features\": [ {\"type\": \"Feature\",, } ]}");
+        CliRun r = CliRun.of("gis", "extrude", broken.toString(), "--out", dir.resolve("x.glb").toString());
+        assertThat(r.exitCode()).isEqualTo(2);
+        assertThat(r.err().strip()).startsWith("indoorar gis extrude: broken.geojson:2:35: not valid JSON").doesNotContain("\n");
+        assertThat(CliRun.of("gis", "info", dir.resolve("none.gpkg").toString()).exitCode()).isEqualTo(2);
+        assertThat(CliRun.of("gis", "map", layers().toString(), "--out", dir.resolve("m.png").toString(), "--size", "big")
+                .err()).contains("--size 'big': expected WIDTHxHEIGHT");
+        assertThat(Files.exists(dir.resolve("x.glb"))).isFalse();
+    }
+
+    @Test
+    void mapShowsBuildingsAndTheTrack() throws Exception {
+        try {
+            GraphicsEnvironment.getLocalGraphicsEnvironment();
+        } catch (AWTError e) {
+            assumeTrue(false, "no usable graphics environment (a DISPLAY without an X server): " + e.getMessage());
+        }
+        Path poses = dir.resolve("poses.csv");
+        StringBuilder csv = new StringBuilder("frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers\n");
+        for (int i = 0; i <= 40; i++) {
+            // walking east 20 m south of the buildings, camera facing east
+            csv.append(i).append(',').append(i * 100).append(",1,").append(298600 + i * 4).append(",5039680,31,")
+                    .append("0.5,-0.5,0.5,-0.5,3\n");
+        }
+        Files.writeString(poses, csv.toString());
+        Path png = dir.resolve("map.png");
+        CliRun r = CliRun.of("gis", "map", layers().toString(), "--track", poses.toString(), "--out", png.toString(),
+                "--size", "400x300");
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).contains("400x300 px", "2 buildings", "track of 41 tracked frames");
+        BufferedImage img = ImageIO.read(png.toFile());
+        // fit: bounds x 298600..298760, y 5039680..5039760 (160 x 80 m) into 320 x 220 px: 0.5 m/px, centre (298680, 5039720)
+        int hx = (int) (200 + (298620 - 298680) / 0.5);
+        int hy = (int) (150 - (5039720 - 5039720) / 0.5);
+        assertThat(new Color(img.getRGB(hx, hy))).isEqualTo(LayerStyle.BUILDINGS.fill());
+        int cx = (int) (200 + (298730 - 298680) / 0.5);
+        assertThat(new Color(img.getRGB(cx, hy))).as("courtyard is open").isNotEqualTo(LayerStyle.BUILDINGS.fill());
+        int ty = (int) (150 - (5039680 - 5039720) / 0.5);
+        assertThat(new Color(img.getRGB(hx, ty))).isEqualTo(MapScene.TRAIL);
+    }
+}
