@@ -40,7 +40,9 @@ import org.locationtech.jts.geom.Polygon;
  */
 public final class GeoJsonLayers {
 
-    private static final JsonFactory JSON = new JsonFactory();
+    /** Fast (still correctly rounded) double parsing: coordinates are most of a GeoJSON file. */
+    private static final JsonFactory JSON = JsonFactory.builder()
+            .enable(com.fasterxml.jackson.core.StreamReadFeature.USE_FAST_DOUBLE_PARSER).build();
     private static final ObjectMapper MAPPER = new ObjectMapper(JSON);
     static final GeometryFactory GEOMETRY = new GeometryFactory();
 
