@@ -51,6 +51,14 @@ public final class TrackingEngine implements AutoCloseable {
     public interface Listener {
         void onResult(FrameResult result);
 
+        /**
+         * A frame and its result, before the frame is released: for drawing previews. The frame is valid
+         * only during the call. By default calls {@link #onResult}.
+         */
+        default void onFrame(Frame frame, FrameResult result) {
+            onResult(result);
+        }
+
         /** The run ended with an error (the source failed, or a bug). */
         default void onError(Exception error) {
         }
@@ -77,7 +85,8 @@ public final class TrackingEngine implements AutoCloseable {
     private Thread capture;
 
     /**
-     * @param source   an unopened source; the engine opens and closes it
+     * @param source   an open source (the caller opens it, to learn its frame size and fail early); the
+     *                 engine closes it when the run ends
      * @param pipeline the tracking step; the engine closes it when the run ends
      */
     public TrackingEngine(VideoSource source, TrackingPipeline pipeline, Mode mode, Listener listener) {
@@ -87,12 +96,11 @@ public final class TrackingEngine implements AutoCloseable {
         this.listener = Objects.requireNonNull(listener, "listener");
     }
 
-    /** Opens the source (on the caller's thread, so that an unusable source fails here) and starts the threads. */
+    /** Starts the threads; the source must be open already. */
     public synchronized void start() {
         if (tracker != null) {
             throw new IllegalStateException("the engine was already started");
         }
-        source.open();
         tracker = new Thread(mode == Mode.EVERY_FRAME ? this::runEveryFrame : this::runLatestFrame, "indoorar-tracker");
         tracker.setDaemon(true);
         if (mode == Mode.LATEST_FRAME) {
@@ -160,7 +168,7 @@ public final class TrackingEngine implements AutoCloseable {
             FrameResult r = pipeline.process(f).withDroppedFrames(dropped.get());
             processed.incrementAndGet();
             latest.set(r);
-            listener.onResult(r);
+            listener.onFrame(f, r);
         } finally {
             f.release();
         }

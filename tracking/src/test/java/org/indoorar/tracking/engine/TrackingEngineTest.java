@@ -70,6 +70,7 @@ class TrackingEngineTest {
         Recorder rec = new Recorder(0);
         TrackingEngine engine = new TrackingEngine(video, new TrackingPipeline(
                 Scenarios.markerPair(0.5), VGA), TrackingEngine.Mode.EVERY_FRAME, rec);
+        video.open();
         engine.start();
         assertThat(engine.awaitEnd(Duration.ofMinutes(2))).isTrue();
         assertThat(rec.ended).isTrue();
@@ -92,6 +93,7 @@ class TrackingEngineTest {
         Recorder rec = new Recorder(150);
         TrackingEngine engine = new TrackingEngine(video, new TrackingPipeline(
                 Scenarios.markerPair(0.5), VGA), TrackingEngine.Mode.LATEST_FRAME, rec);
+        video.open();
         engine.start();
         assertThat(engine.awaitEnd(Duration.ofMinutes(2))).isTrue();
         assertThat(rec.errors).isEmpty();
@@ -151,6 +153,7 @@ class TrackingEngineTest {
         Recorder rec = new Recorder(0);
         TrackingEngine engine = new TrackingEngine(failing, new TrackingPipeline(Scenarios.markerPair(0.5), VGA),
                 TrackingEngine.Mode.EVERY_FRAME, rec);
+        failing.open();
         engine.start();
         assertThat(engine.awaitEnd(Duration.ofMinutes(1))).isTrue();
         assertThat(rec.results).hasSize(5);
