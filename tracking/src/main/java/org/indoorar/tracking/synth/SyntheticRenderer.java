@@ -6,7 +6,6 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
-import java.util.Random;
 import org.indoorar.config.geom.Pose;
 import org.indoorar.config.geom.Quat;
 import org.indoorar.config.geom.Vec3;
@@ -467,15 +466,14 @@ public final class SyntheticRenderer implements AutoCloseable {
         return new MarkerTruth(m.markerId(), corners, cm, tCm.length(), inFrame);
     }
 
+    /**
+     * Adds Gaussian noise from OpenCV's random generator (thread-local in OpenCV 4), seeded per frame
+     * so the same frame always gets the same noise.
+     */
     private static void addNoise(Mat img, double sigma, long seed) {
-        Random r = new Random(seed);
-        int n = (int) (img.total() * img.channels());
-        short[] noise = new short[n];
-        for (int i = 0; i < n; i++) {
-            noise[i] = (short) Math.round(r.nextGaussian() * sigma);
-        }
+        Core.setRNGSeed((int) (seed ^ (seed >>> 32)));
         Mat nm = new Mat(img.rows(), img.cols(), CvType.CV_16SC(img.channels()));
-        nm.put(0, 0, noise);
+        Core.randn(nm, 0, sigma);
         Mat wide = new Mat();
         img.convertTo(wide, CvType.CV_16SC(img.channels()));
         Core.add(wide, nm, wide);

@@ -1,6 +1,7 @@
 package org.indoorar.tracking.video;
 
 import java.time.Duration;
+import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import java.util.Optional;
@@ -228,6 +229,45 @@ public final class CameraSource implements VideoSource {
             }
             c.release();
         }
+    }
+
+    /** A resolution and frame rate a camera delivers. */
+    public record Mode(int width, int height, double fps) {
+    }
+
+    /** Common webcam resolutions, smallest first, for {@link #probeModes(int, List)}. */
+    public static final List<Mode> COMMON_MODES = List.of(new Mode(320, 240, 30), new Mode(640, 480, 30),
+            new Mode(800, 600, 30), new Mode(1280, 720, 30), new Mode(1280, 960, 30), new Mode(1920, 1080, 30),
+            new Mode(640, 480, 60), new Mode(1280, 720, 60));
+
+    /**
+     * The modes camera {@code index} really delivers among {@code candidates}: each is asked for and
+     * what the camera grants is read back (OpenCV cannot list a V4L2 device's modes), so the user can
+     * pick a combination the hardware offers. Distinct granted modes, in the order first granted.
+     *
+     * @throws VideoException when the camera cannot be opened at all
+     */
+    public static List<Mode> probeModes(int index, List<Mode> candidates) {
+        OpenCvNatives.load();
+        List<Mode> out = new java.util.ArrayList<>();
+        for (Mode m : candidates) {
+            VideoCapture c = openV4l2(Settings.of(index).withResolution(m.width(), m.height()).withFps(m.fps()));
+            try {
+                if (!c.isOpened()) {
+                    throw new VideoException("camera " + index + " cannot be opened through V4L2 (no /dev/video" + index
+                            + ", or it is busy or not a capture device)");
+                }
+                Mode got = new Mode((int) Math.round(c.get(Videoio.CAP_PROP_FRAME_WIDTH)),
+                        (int) Math.round(c.get(Videoio.CAP_PROP_FRAME_HEIGHT)),
+                        Math.round(c.get(Videoio.CAP_PROP_FPS) * 10) / 10.0);
+                if (!out.contains(got)) {
+                    out.add(got);
+                }
+            } finally {
+                c.release();
+            }
+        }
+        return out;
     }
 
     /** How many times the camera was lost and reopened. */

@@ -101,6 +101,26 @@ class VideoSourcesTest {
         }).isInstanceOf(VideoException.class).hasMessageContaining("cut.avi");
     }
 
+    /** Cut anywhere (header, middle of a frame, index), a recording is never taken for a shorter good one. */
+    @Test
+    void aVideoCutAnywhereIsAnErrorNotAShortRecording() throws Exception {
+        Path f = writeAvi("v.avi", 10, 30);
+        byte[] all = Files.readAllBytes(f);
+        for (double share : new double[] {0.02, 0.1, 0.3, 0.55, 0.8, 0.95, 0.99}) {
+            Path cut = dir.resolve("cut-" + share + ".avi");
+            Files.write(cut, java.util.Arrays.copyOf(all, (int) (all.length * share)));
+            assertThatThrownBy(() -> {
+                try (VideoFileSource s = new VideoFileSource(cut)) {
+                    s.open();
+                    Optional<Frame> fr;
+                    while ((fr = s.next()).isPresent()) {
+                        fr.get().release();
+                    }
+                }
+            }).as("cut at %.0f%%", share * 100).isInstanceOf(VideoException.class).hasMessageContaining(cut.getFileName().toString());
+        }
+    }
+
     @Test
     void corruptVideoIsAClearError() throws Exception {
         Path junk = dir.resolve("junk.avi");
@@ -159,6 +179,8 @@ class VideoSourcesTest {
         CameraSource c = new CameraSource(CameraSource.Settings.of(97).withResolution(640, 480).withFps(30));
         assertThatThrownBy(c::open).isInstanceOf(VideoException.class)
                 .hasMessage("camera 97 cannot be opened through V4L2 (no /dev/video97, or it is busy or not a capture device)");
+        assertThatThrownBy(() -> CameraSource.probeModes(97, CameraSource.COMMON_MODES))
+                .isInstanceOf(VideoException.class).hasMessageContaining("camera 97 cannot be opened");
     }
 
     /**
