@@ -26,6 +26,7 @@ import picocli.CommandLine.Command;
                 org.indoorar.app.cli.gis.GisCommand.class,
                 org.indoorar.app.cli.video.CalibrateCommand.class,
                 org.indoorar.app.cli.video.SynthVideoCommand.class,
+                org.indoorar.app.cli.track.TrackCommand.class,
                 CommandLine.HelpCommand.class,
         })
 public final class IndoorArCli implements Runnable {

@@ -7,6 +7,7 @@ import picocli.CommandLine.Command;
         description = "Run a benchmark and print its figures (times, accuracy, memory).",
         subcommands = {
                 org.indoorar.app.cli.gis.GisBenchCommand.class,
+                TrackingBenchCommand.class,
         })
 public final class BenchCommand {
 }
