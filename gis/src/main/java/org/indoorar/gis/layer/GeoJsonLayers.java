@@ -188,6 +188,69 @@ public final class GeoJsonLayers {
         return new Feature(id, g, attrs);
     }
 
+    /**
+     * Writes a layer as GeoJSON, atomically. With {@code rfc7946} the coordinates are transformed
+     * to WGS 84 longitude/latitude and no {@code crs} member is written (what RFC 7946 asks); without,
+     * they stay in the layer's CRS, named by a legacy {@code crs} member (as GDAL writes projected
+     * GeoJSON), so nothing is lost to a transform. Doubles are written in full (shortest text that
+     * reads back to the same value).
+     */
+    public static void write(Path file, FeatureLayer layer, boolean rfc7946) throws IOException {
+        FeatureLayer l = rfc7946 ? layer.transformedTo(Crs.WGS84) : layer;
+        org.indoorar.gis.AtomicFiles.write(file, tmp -> {
+            try (com.fasterxml.jackson.core.JsonGenerator g = JSON.createGenerator(tmp.toFile(),
+                    com.fasterxml.jackson.core.JsonEncoding.UTF8)) {
+                g.writeStartObject();
+                g.writeStringField("type", "FeatureCollection");
+                g.writeStringField("name", l.name());
+                if (!rfc7946 && !l.crs().equals(Crs.WGS84)) {
+                    g.writeObjectFieldStart("crs");
+                    g.writeStringField("type", "name");
+                    g.writeObjectFieldStart("properties");
+                    int epsg = l.crs().epsgCode();
+                    g.writeStringField("name", epsg > 0 ? "urn:ogc:def:crs:EPSG::" + epsg : l.crs().code());
+                    g.writeEndObject();
+                    g.writeEndObject();
+                }
+                g.writeArrayFieldStart("features");
+                for (Feature f : l.features()) {
+                    g.writeStartObject();
+                    g.writeStringField("type", "Feature");
+                    if (f.id().matches("-?[0-9]{1,18}")) {
+                        g.writeNumberField("id", Long.parseLong(f.id()));
+                    } else {
+                        g.writeStringField("id", f.id());
+                    }
+                    g.writeObjectFieldStart("properties");
+                    for (Map.Entry<String, Object> a : f.attributes().entrySet()) {
+                        Object v = a.getValue();
+                        if (v == null) {
+                            g.writeNullField(a.getKey());
+                        } else if (v instanceof Long n) {
+                            g.writeNumberField(a.getKey(), n);
+                        } else if (v instanceof Number n) {
+                            g.writeNumberField(a.getKey(), n.doubleValue());
+                        } else if (v instanceof Boolean b) {
+                            g.writeBooleanField(a.getKey(), b);
+                        } else {
+                            g.writeStringField(a.getKey(), v.toString());
+                        }
+                    }
+                    g.writeEndObject();
+                    g.writeFieldName("geometry");
+                    if (f.geometry() == null) {
+                        g.writeNull();
+                    } else {
+                        GeometryCodec.toGeoJson(f.geometry(), g);
+                    }
+                    g.writeEndObject();
+                }
+                g.writeEndArray();
+                g.writeEndObject();
+            }
+        });
+    }
+
     static Object value(JsonNode v) {
         if (v == null || v.isNull()) {
             return null;
@@ -230,6 +293,69 @@ public final class GeoJsonLayers {
     /** GeoJSON geometry objects to and from JTS geometries. */
     static final class GeometryCodec {
         private GeometryCodec() {
+        }
+
+        static void toGeoJson(Geometry geom, com.fasterxml.jackson.core.JsonGenerator g) throws IOException {
+            g.writeStartObject();
+            String type = geom.getGeometryType();
+            g.writeStringField("type", type);
+            if (geom instanceof org.locationtech.jts.geom.GeometryCollection
+                    && !(geom instanceof org.locationtech.jts.geom.MultiPoint)
+                    && !(geom instanceof org.locationtech.jts.geom.MultiLineString)
+                    && !(geom instanceof org.locationtech.jts.geom.MultiPolygon)) {
+                g.writeArrayFieldStart("geometries");
+                for (int i = 0; i < geom.getNumGeometries(); i++) {
+                    toGeoJson(geom.getGeometryN(i), g);
+                }
+                g.writeEndArray();
+            } else {
+                g.writeFieldName("coordinates");
+                coordinates(geom, g);
+            }
+            g.writeEndObject();
+        }
+
+        private static void coordinates(Geometry geom, com.fasterxml.jackson.core.JsonGenerator g) throws IOException {
+            if (geom instanceof Point p) {
+                position(p.getCoordinate(), g);
+            } else if (geom instanceof LineString l) {
+                positions(l.getCoordinates(), g);
+            } else if (geom instanceof Polygon p) {
+                g.writeStartArray();
+                if (!p.isEmpty()) {
+                    positions(p.getExteriorRing().getCoordinates(), g);
+                    for (int i = 0; i < p.getNumInteriorRing(); i++) {
+                        positions(p.getInteriorRingN(i).getCoordinates(), g);
+                    }
+                }
+                g.writeEndArray();
+            } else {
+                g.writeStartArray();
+                for (int i = 0; i < geom.getNumGeometries(); i++) {
+                    coordinates(geom.getGeometryN(i), g);
+                }
+                g.writeEndArray();
+            }
+        }
+
+        private static void positions(Coordinate[] cs, com.fasterxml.jackson.core.JsonGenerator g) throws IOException {
+            g.writeStartArray();
+            for (Coordinate c : cs) {
+                position(c, g);
+            }
+            g.writeEndArray();
+        }
+
+        private static void position(Coordinate c, com.fasterxml.jackson.core.JsonGenerator g) throws IOException {
+            g.writeStartArray();
+            if (c != null) {
+                g.writeNumber(c.x);
+                g.writeNumber(c.y);
+                if (!Double.isNaN(c.getZ())) {
+                    g.writeNumber(c.getZ());
+                }
+            }
+            g.writeEndArray();
         }
 
         static Geometry fromGeoJson(JsonNode g) {

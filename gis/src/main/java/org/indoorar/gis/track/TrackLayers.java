@@ -209,7 +209,7 @@ public final class TrackLayers {
             GeoPackageManager.create(tmp.toFile(), false);
             GeoPackage gp = GeoPackageManager.open(tmp.toFile(), false);
             try {
-                SpatialReferenceSystem srs = srs(gp, site);
+                SpatialReferenceSystem srs = GeoPackageLayers.spatialReferenceSystem(gp, site);
                 GeometryColumns gc = new GeometryColumns();
                 gc.setTableName(TABLE);
                 gc.setColumnName("geom");
@@ -260,27 +260,6 @@ public final class TrackLayers {
                 gp.close();
             }
         });
-    }
-
-    /** The site CRS's row in gpkg_spatial_ref_sys, made from Proj4J's EPSG WKT when the library has none. */
-    private static SpatialReferenceSystem srs(GeoPackage gp, Crs site) throws java.sql.SQLException {
-        int epsg = site.epsgCode();
-        var dao = gp.getSpatialReferenceSystemDao();
-        for (SpatialReferenceSystem s : dao.queryForAll()) {
-            if ("EPSG".equalsIgnoreCase(s.getOrganization()) && s.getOrganizationCoordsysId() == epsg) {
-                return s;
-            }
-        }
-        String wkt = EpsgWkt.of(epsg);
-        SpatialReferenceSystem s = new SpatialReferenceSystem();
-        s.setSrsId(epsg);
-        s.setSrsName(wkt.replaceFirst("^[A-Z]+\\[\"([^\"]*)\".*$", "$1"));
-        s.setOrganization("EPSG");
-        s.setOrganizationCoordsysId(epsg);
-        s.setDefinition(wkt);
-        s.setDescription(site.code());
-        dao.create(s);
-        return s;
     }
 
     private static BoundingBox bounds(List<TrackPoint> track) {
