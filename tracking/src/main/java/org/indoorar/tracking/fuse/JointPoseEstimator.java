@@ -147,7 +147,7 @@ public final class JointPoseEstimator {
                     int count = 0;
                     double sum = 0;
                     for (int j = 0; j < n; j++) {
-                        double e = PnP.rms(PnP.reprojectionDistances(cl, local[j], obs.get(j).detection().corners(), k, d));
+                        double e = PnP.rms(PnP.reprojectionDistances(cl, local[j], obs.get(j).detection().corners(), intrinsics));
                         if (e <= settings.outlierPx()) {
                             in[j] = true;
                             count++;
@@ -172,7 +172,7 @@ public final class JointPoseEstimator {
                 boolean changed = false;
                 int count = 0;
                 for (int j = 0; j < n; j++) {
-                    double e = PnP.rms(PnP.reprojectionDistances(cl, local[j], obs.get(j).detection().corners(), k, d));
+                    double e = PnP.rms(PnP.reprojectionDistances(cl, local[j], obs.get(j).detection().corners(), intrinsics));
                     boolean ok = e <= settings.outlierPx();
                     changed |= ok != in[j];
                     in[j] = ok;
@@ -194,7 +194,7 @@ public final class JointPoseEstimator {
             for (int j = 0; j < n; j++) {
                 if (in[j]) {
                     sorted.add(obs.get(j));
-                    for (double e : PnP.reprojectionDistances(cl, local[j], obs.get(j).detection().corners(), k, d)) {
+                    for (double e : PnP.reprojectionDistances(cl, local[j], obs.get(j).detection().corners(), intrinsics)) {
                         ss += e * e;
                         np++;
                     }

@@ -76,7 +76,7 @@ public final class MarkerPoseEstimator {
                     continue; // behind the camera
                 }
                 poses.add(p);
-                errors.add(PnP.rms(PnP.reprojectionDistances(p, obj, img, k, dist)));
+                errors.add(PnP.rms(PnP.reprojectionDistances(p, obj, img, intrinsics)));
             }
             if (poses.isEmpty()) {
                 return Optional.empty();

@@ -91,7 +91,60 @@ public final class PnP {
         return m;
     }
 
-    /** Per-point reprojection distances, pixels, of object points (metres) under pose T (object into camera). */
+    /**
+     * Per-point reprojection distances, pixels, of object points (metres) under pose T (object into
+     * camera): pure Java for OpenCV's pinhole with up to 8 distortion coefficients (k1, k2, p1, p2, k3,
+     * k4, k5, k6), which is what calibration files hold; OpenCV's projectPoints for longer models.
+     */
+    public static double[] reprojectionDistances(Pose t, double[] xyz, double[] xy,
+                                                 org.indoorar.tracking.camera.CameraIntrinsics k) {
+        double[] d = k.distortion();
+        if (d.length > 8) {
+            Mat km = k.cameraMatrix();
+            Mat dm = k.distortionCoefficients();
+            try {
+                return reprojectionDistances(t, xyz, xy, km, dm);
+            } finally {
+                km.release();
+                dm.release();
+            }
+        }
+        double k1 = d.length > 0 ? d[0] : 0;
+        double k2 = d.length > 1 ? d[1] : 0;
+        double p1 = d.length > 2 ? d[2] : 0;
+        double p2 = d.length > 3 ? d[3] : 0;
+        double k3 = d.length > 4 ? d[4] : 0;
+        double k4 = d.length > 5 ? d[5] : 0;
+        double k5 = d.length > 6 ? d[6] : 0;
+        double k6 = d.length > 7 ? d[7] : 0;
+        Matrix3d r = rotation(t);
+        Vec3 tr = t.position();
+        double[] out = new double[xyz.length / 3];
+        for (int i = 0; i < out.length; i++) {
+            double px = xyz[3 * i];
+            double py = xyz[3 * i + 1];
+            double pz = xyz[3 * i + 2];
+            double cx = r.m00() * px + r.m10() * py + r.m20() * pz + tr.x();
+            double cy = r.m01() * px + r.m11() * py + r.m21() * pz + tr.y();
+            double cz = r.m02() * px + r.m12() * py + r.m22() * pz + tr.z();
+            if (!(cz > 1e-9)) {
+                out[i] = Double.POSITIVE_INFINITY;
+                continue;
+            }
+            double x = cx / cz;
+            double y = cy / cz;
+            double r2 = x * x + y * y;
+            double radial = (1 + r2 * (k1 + r2 * (k2 + r2 * k3))) / (1 + r2 * (k4 + r2 * (k5 + r2 * k6)));
+            double xd = x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x);
+            double yd = y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y;
+            double u = k.fx() * xd + k.cx();
+            double v = k.fy() * yd + k.cy();
+            out[i] = Math.hypot(u - xy[2 * i], v - xy[2 * i + 1]);
+        }
+        return out;
+    }
+
+    /** Per-point reprojection distances, pixels, by OpenCV's projectPoints (any distortion model). */
     public static double[] reprojectionDistances(Pose t, double[] xyz, double[] xy, Mat k, Mat d) {
         Mat obj = objectPoints(xyz);
         Mat rv = rvec(t);
