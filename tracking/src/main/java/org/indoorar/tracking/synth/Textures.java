@@ -53,14 +53,15 @@ final class Textures {
                 v[i] = (float) ((r.nextDouble() * 2 - 1) * amp);
             }
             small.put(0, 0, v);
-            // wrap: tile the noise three by three and take the middle so the tile's edges match
-            Mat big3 = new Mat();
-            Core.repeat(small, 3, 3, big3);
+            // wrap: pad the grid with its own opposite edges, enlarge, keep the middle: seamless tiles
+            int step = size / cells;
+            Mat padded = new Mat();
+            Core.copyMakeBorder(small, padded, 2, 2, 2, 2, Core.BORDER_WRAP);
             Mat up = new Mat();
-            Imgproc.resize(big3, up, new Size(3 * size, 3 * size), 0, 0, Imgproc.INTER_CUBIC);
-            Core.add(acc, up.submat(new Rect(size, size, size, size)), acc);
+            Imgproc.resize(padded, up, new Size((cells + 4.0) * step, (cells + 4.0) * step), 0, 0, Imgproc.INTER_CUBIC);
+            Core.add(acc, up.submat(new Rect(2 * step, 2 * step, size, size)), acc);
             small.release();
-            big3.release();
+            padded.release();
             up.release();
             amp *= 0.5;
         }

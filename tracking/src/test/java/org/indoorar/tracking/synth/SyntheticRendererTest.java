@@ -128,6 +128,44 @@ class SyntheticRendererTest {
         assertThat(p95).isLessThan(0.3);
     }
 
+    /** The sweep's premise: both markers wholly in view at every distance and angle. */
+    @Test
+    void theSweepKeepsBothMarkersInView() {
+        CameraIntrinsics k = CameraIntrinsics.ideal(640, 480, 60);
+        try (SyntheticVideo v = Scenarios.distanceSweep(1, 30, 3).video(k, RenderSettings.CLEAN.withClutter(false))) {
+            assertThat(v.frameCount()).isEqualTo(Scenarios.SWEEP_DISTANCES.length * Scenarios.SWEEP_ANGLES.length);
+            for (int i = 0; i < v.frameCount(); i++) {
+                SyntheticFrame f = v.render(i);
+                assertThat(f.truth().markers()).as(f.label()).containsExactly(3, 7);
+                double d = Double.parseDouble(f.label().split(" ")[0].substring(2));
+                assertThat(f.markers().get(0).distanceMetres()).as(f.label()).isBetween(d - 0.4, d + 0.4);
+                f.frame().release();
+            }
+        }
+    }
+
+    @Test
+    void theSameSeedGivesTheSamePixels() {
+        CameraIntrinsics k = CameraIntrinsics.ideal(320, 240, 60);
+        Scenarios.Scenario sc = Scenarios.still(2, 2, 30);
+        try (SyntheticVideo a = sc.video(k, RenderSettings.DEFAULT); SyntheticVideo b = sc.video(k, RenderSettings.DEFAULT)) {
+            SyntheticFrame a0 = a.render(0);
+            SyntheticFrame b0 = b.render(0);
+            SyntheticFrame a1 = a.render(1);
+            Mat diff = new Mat();
+            org.opencv.core.Core.absdiff(a0.frame().image(), b0.frame().image(), diff);
+            assertThat(org.opencv.core.Core.sumElems(diff).val[0]).isZero();
+            org.opencv.core.Core.absdiff(a0.frame().image(), a1.frame().image(), diff);
+            // a still camera: only the noise differs between frames
+            assertThat(org.opencv.core.Core.sumElems(diff).val[0]).isGreaterThan(0);
+            assertThat(a0.truth().pose()).isEqualTo(a1.truth().pose());
+            diff.release();
+            a0.frame().release();
+            b0.frame().release();
+            a1.frame().release();
+        }
+    }
+
     @Test
     void theDefaultCorridorLooksRight() throws Exception {
         CameraIntrinsics k = CameraIntrinsics.ideal(640, 480, 60);
