@@ -67,7 +67,29 @@ public final class CrsTransform {
         return proj4j(crs).getProjection().isGeographic();
     }
 
+    /**
+     * Parsed CRS definitions: Proj4J reads its EPSG file on every {@code createFromName} (tens of
+     * milliseconds). The definitions are not changed after parsing and are shared, as Proj4J's
+     * own later versions cache them; each transform keeps its own mutable state.
+     */
+    private static final java.util.concurrent.ConcurrentHashMap<Crs, CoordinateReferenceSystem> CACHE =
+            new java.util.concurrent.ConcurrentHashMap<>();
+
     private static CoordinateReferenceSystem proj4j(Crs crs) {
+        CoordinateReferenceSystem c = CACHE.get(crs);
+        if (c == null) {
+            synchronized (CRS_FACTORY) {
+                c = CACHE.get(crs);
+                if (c == null) {
+                    c = parse(crs);
+                    CACHE.put(crs, c);
+                }
+            }
+        }
+        return c;
+    }
+
+    private static CoordinateReferenceSystem parse(Crs crs) {
         try {
             return CRS_FACTORY.createFromName(crs.code());
         } catch (UnknownAuthorityCodeException | UnsupportedParameterException e) {
