@@ -116,6 +116,25 @@ class MapRendererTest {
     }
 
     @Test
+    void floorPlanDrawsRoomsAndWalls() throws Exception {
+        WKTReader r = new WKTReader();
+        List<org.indoorar.gis.layer.Feature> fs = List.of(
+                new org.indoorar.gis.layer.Feature("R101", r.read("POLYGON ((0 0, 10 0, 10 8, 0 8, 0 0))"), java.util.Map.of()),
+                new org.indoorar.gis.layer.Feature("W1", r.read("LINESTRING (12 0, 12 8)"), java.util.Map.of()));
+        var layer = new org.indoorar.gis.layer.FeatureLayer("test", "floor1", org.indoorar.gis.crs.Crs.MTM8,
+                List.of(), fs, List.of());
+        MapScene plan = MapScenes.floorPlan(layer);
+        MapView v = new MapView(6, 4, 0.05, 0, 400, 200); // 20 px per metre
+        BufferedImage img = MapRenderer.renderImage(plan, v);
+        Point2D.Double room = v.toScreen(5, 4);
+        Point2D.Double wall = v.toScreen(12, 4);
+        Point2D.Double outside = v.toScreen(11, 4);
+        assertThat(new Color(img.getRGB((int) room.x, (int) room.y))).isEqualTo(LayerStyle.FLOOR_PLAN.fill());
+        assertThat(new Color(img.getRGB((int) wall.x, (int) wall.y))).isEqualTo(Color.BLACK);
+        assertThat(new Color(img.getRGB((int) outside.x, (int) outside.y))).isEqualTo(plan.background());
+    }
+
+    @Test
     void scaleBarIsARoundLength() {
         assertThat(MapRenderer.scaleBarMetres(new MapView(E, N, 0.5, 0, 1000, 800))).isEqualTo(100.0);
         assertThat(MapRenderer.scaleBarMetres(new MapView(E, N, 2.7, 0, 1000, 800))).isEqualTo(500.0);
