@@ -40,9 +40,9 @@ public final class LayerSummary {
             sb.append(t).append(')');
         }
         sb.append('\n');
-        sb.append("  bounds:     ").append(bounds(l.bounds())).append(" (").append(l.crs()).append(")\n");
+        sb.append("  bounds:     ").append(bounds(l.bounds(), geographic(l.crs()))).append(" (").append(l.crs()).append(")\n");
         if (!l.crs().equals(site) && !l.features().isEmpty()) {
-            sb.append("              ").append(bounds(l.transformedTo(site).bounds())).append(" (").append(site).append(")\n");
+            sb.append("              ").append(bounds(l.transformedTo(site).bounds(), geographic(site))).append(" (").append(site).append(")\n");
         }
         sb.append("  attributes: ").append(l.attributeNames().isEmpty() ? "(none)" : String.join(", ", l.attributeNames())).append('\n');
         if (!l.issues().isEmpty()) {
@@ -54,12 +54,20 @@ public final class LayerSummary {
         return sb.toString();
     }
 
-    static String bounds(Envelope e) {
+    private static boolean geographic(Crs crs) {
+        try {
+            return org.indoorar.gis.crs.CrsTransform.isGeographic(crs);
+        } catch (IllegalArgumentException e) {
+            return false;
+        }
+    }
+
+    /** Degrees to 7 decimals (about 1 cm), metres to the millimetre. */
+    static String bounds(Envelope e, boolean degrees) {
         if (e.isNull()) {
             return "(empty)";
         }
-        boolean deg = Math.abs(e.getMaxX()) <= 360 && Math.abs(e.getMaxY()) <= 90;
-        String f = deg ? "%.7f" : "%.3f";
+        String f = degrees ? "%.7f" : "%.3f";
         return String.format(Locale.ROOT, "x " + f + " .. " + f + ", y " + f + " .. " + f,
                 e.getMinX(), e.getMaxX(), e.getMinY(), e.getMaxY());
     }
