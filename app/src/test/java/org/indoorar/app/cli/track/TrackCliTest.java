@@ -1,0 +1,109 @@
+package org.indoorar.app.cli.track;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.List;
+import org.indoorar.app.cli.CliRun;
+import org.indoorar.tracking.TrackedPose;
+import org.indoorar.tracking.camera.CameraIntrinsics;
+import org.indoorar.tracking.camera.IntrinsicsFiles;
+import org.indoorar.tracking.io.PoseCsv;
+import org.indoorar.tracking.video.VideoFileSource;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class TrackCliTest {
+
+    @TempDir
+    Path dir;
+
+    Path avi;
+    Path lib;
+    Path camera;
+
+    @BeforeEach
+    void recordAStillCamera() throws Exception {
+        avi = dir.resolve("still.avi");
+        lib = dir.resolve("lib.xml");
+        camera = dir.resolve("camera.yml");
+        CliRun r = CliRun.of("synth-video", "--scenario", "still:2:6", "--no-distortion", "--out", avi.toString(),
+                "--library-out", lib.toString());
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        IntrinsicsFiles.write(camera, CameraIntrinsics.ideal(640, 480, 60));
+    }
+
+    @Test
+    void aRecordingIsTrackedIntoAPoseCsvAndAPreviewVideo() throws Exception {
+        Path csv = dir.resolve("poses.csv");
+        Path preview = dir.resolve("preview.avi");
+        CliRun r = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                avi.toString(), "--out", csv.toString(), "--preview", preview.toString(), "--no-smoothing");
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).contains("6 frames, 6 tracked");
+        List<TrackedPose> poses = PoseCsv.read(csv);
+        List<TrackedPose> truth = PoseCsv.read(dir.resolve("still.truth.csv"));
+        assertThat(poses).hasSize(6);
+        for (int i = 0; i < 6; i++) {
+            assertThat(poses.get(i).tracked()).isTrue();
+            assertThat(poses.get(i).frame()).isEqualTo(i);
+            assertThat(poses.get(i).timeMs()).isEqualTo(truth.get(i).timeMs());
+            assertThat(poses.get(i).markers()).containsExactlyInAnyOrder(3, 7);
+            assertThat(poses.get(i).pose().position().distance(truth.get(i).pose().position())).isLessThan(0.01);
+        }
+        try (VideoFileSource v = new VideoFileSource(preview)) {
+            v.open();
+            assertThat(v.frameCount()).isEqualTo(6);
+            assertThat(v.width()).isEqualTo(640);
+        }
+    }
+
+    @Test
+    void theTrackingScaleOfAPaperMapScalesTheOffsetFromTheMarkers() throws Exception {
+        Path one = dir.resolve("one.csv");
+        Path map = dir.resolve("map.csv");
+        assertThat(CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                avi.toString(), "--out", one.toString(), "--no-smoothing").exitCode()).isZero();
+        CliRun r = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                avi.toString(), "--out", map.toString(), "--no-smoothing", "--scale", "100");
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        // Two markers and a scale: each marker's world pose is scaled about that marker, then averaged.
+        double d1 = PoseCsv.read(one).get(0).pose().position().distance(PoseCsv.read(map).get(0).pose().position());
+        assertThat(d1).isGreaterThan(100.0); // 2 m becomes 200 m: moved by about 198 m
+    }
+
+    @Test
+    void badInputExitsWithTwoNamingTheFileAndKeepsAGoodOutput() throws Exception {
+        CliRun missing = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                dir.resolve("nope.avi").toString());
+        assertThat(missing.exitCode()).isEqualTo(2);
+        assertThat(missing.err()).contains("nope.avi");
+
+        Path wide = dir.resolve("wide.yml");
+        IntrinsicsFiles.write(wide, CameraIntrinsics.ideal(1280, 720, 60));
+        CliRun aspect = CliRun.of("track", "--library", lib.toString(), "--camera", wide.toString(), "--video",
+                avi.toString());
+        assertThat(aspect.exitCode()).isEqualTo(2);
+        assertThat(aspect.err()).contains("wide.yml").contains("1280x720").contains("640x480");
+
+        CliRun scale = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                avi.toString(), "--scale", "-3");
+        assertThat(scale.exitCode()).isEqualTo(2);
+        assertThat(scale.err()).contains("--scale");
+
+        // A truncated recording: the run fails, and an existing pose CSV is left as it was.
+        Path cut = dir.resolve("cut.avi");
+        byte[] bytes = Files.readAllBytes(avi);
+        Files.write(cut, Arrays.copyOf(bytes, bytes.length / 2));
+        Path csv = dir.resolve("keep.csv");
+        Files.writeString(csv, PoseCsv.HEADER + "\n");
+        CliRun truncated = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                cut.toString(), "--out", csv.toString());
+        assertThat(truncated.exitCode()).isEqualTo(2);
+        assertThat(truncated.err()).contains("cut.avi");
+        assertThat(Files.readString(csv)).isEqualTo(PoseCsv.HEADER + "\n");
+    }
+}
