@@ -8,6 +8,7 @@ import picocli.CommandLine.Command;
         subcommands = {
                 org.indoorar.app.cli.gis.GisBenchCommand.class,
                 TrackingBenchCommand.class,
+                org.indoorar.app.cli.scene.BenchSceneCommand.class,
         })
 public final class BenchCommand {
 }

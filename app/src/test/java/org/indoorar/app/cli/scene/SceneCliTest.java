@@ -66,4 +66,17 @@ class SceneCliTest {
         assertThat(CliRun.of("model", "place", model.toString(), "--model-a", "0,0", "--model-b", "1,0,0",
                 "--world-a", "0,0,0", "--world-b", "1,0,0").exitCode()).isEqualTo(2);
     }
+
+    @Test
+    void benchSceneSmallRunWritesOnlyItsSection() throws Exception {
+        Path md = dir.resolve("benchmarks.md");
+        Files.writeString(md, "# Benchmarks\n\n## GIS\n\ngis text\n\n## Scene\n\nold scene\n\n## Tracking\n\ntracking text\n");
+        CliRun r = CliRun.of("bench", "scene", "--triangles", "5000", "--picks", "20", "--frames", "0",
+                "--write", md.toString());
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).contains("floor: 10 rooms, 5000 triangles").contains("render:    skipped");
+        String text = Files.readString(md);
+        assertThat(text).contains("## GIS\n\ngis text\n\n## Scene\n\n`indoorar bench scene --triangles 5000")
+                .contains("\n## Tracking\n\ntracking text\n").doesNotContain("old scene");
+    }
 }
