@@ -27,6 +27,7 @@ import picocli.CommandLine.Command;
                 org.indoorar.app.cli.video.CalibrateCommand.class,
                 org.indoorar.app.cli.video.SynthVideoCommand.class,
                 org.indoorar.app.cli.track.TrackCommand.class,
+                org.indoorar.app.cli.render.RenderCommand.class,
                 CommandLine.HelpCommand.class,
         })
 public final class IndoorArCli implements Runnable {
