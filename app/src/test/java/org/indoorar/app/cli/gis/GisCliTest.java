@@ -65,6 +65,26 @@ class GisCliTest {
     }
 
     @Test
+    void convertGoesToGeoPackageAndToRfc7946GeoJsonAndBack() throws Exception {
+        Path gpkg = dir.resolve("campus.gpkg");
+        CliRun a = CliRun.of("gis", "convert", layers().toString(), "--out", gpkg.toString());
+        assertThat(a.exitCode()).as(a.err()).isZero();
+        assertThat(a.out()).contains("wrote layer 'buildings' (2 features)");
+        Path wgs = dir.resolve("wgs84.geojson");
+        CliRun b = CliRun.of("gis", "convert", gpkg.toString(), "--out", wgs.toString());
+        assertThat(b.exitCode()).as(b.err()).isZero();
+        var back = org.indoorar.gis.layer.GeoJsonLayers.read(wgs);
+        assertThat(back.crs()).isEqualTo(org.indoorar.gis.crs.Crs.WGS84);
+        var original = org.indoorar.gis.layer.GeoJsonLayers.read(layers());
+        var again = back.transformedTo(org.indoorar.gis.crs.Crs.MTM8);
+        for (int i = 0; i < 2; i++) {
+            assertThat(again.features().get(i).geometry().equalsExact(original.features().get(i).geometry(), 1e-6)).isTrue();
+            assertThat(again.features().get(i).text("name")).isEqualTo(original.features().get(i).text("name"));
+        }
+        assertThat(CliRun.of("gis", "convert", gpkg.toString(), "--out", gpkg.toString()).exitCode()).isEqualTo(2);
+    }
+
+    @Test
     void badInputExitsTwoWithOneLine() throws Exception {
         Path broken = dir.resolve("broken.geojson");
         Files.writeString(broken, "{\"type\": \"FeatureCollection\",\n \"features\": [ {\"type\": \"Feature\",, } ]}");
