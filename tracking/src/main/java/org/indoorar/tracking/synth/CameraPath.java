@@ -38,6 +38,34 @@ public record CameraPath(List<Step> steps) {
         return steps.size();
     }
 
+    /**
+     * The camera's pose at time {@code tMs}, interpolated between the steps around it (position
+     * linearly, orientation by slerp); before the first step the first pose, after the last the last.
+     */
+    public Pose poseAt(double tMs) {
+        if (steps.isEmpty()) {
+            throw new IllegalStateException("the path is empty");
+        }
+        if (tMs <= steps.get(0).timeMs()) {
+            return steps.get(0).cameraInWorld();
+        }
+        for (int i = 1; i < steps.size(); i++) {
+            Step b = steps.get(i);
+            if (tMs <= b.timeMs()) {
+                Step a = steps.get(i - 1);
+                if (b.timeMs() == a.timeMs()) {
+                    return b.cameraInWorld();
+                }
+                double f = (tMs - a.timeMs()) / (b.timeMs() - a.timeMs());
+                Vec3 pa = a.cameraInWorld().position();
+                Vec3 p = pa.plus(b.cameraInWorld().position().minus(pa).times(f));
+                Quaterniond q = a.cameraInWorld().rotation().toJoml().slerp(b.cameraInWorld().rotation().toJoml(), f);
+                return new Pose(p, Quat.of(q.normalize()));
+            }
+        }
+        return steps.get(steps.size() - 1).cameraInWorld();
+    }
+
     /** A path from a recorded pose CSV: its tracked rows, in order (untracked rows are skipped). */
     public static CameraPath fromTrack(List<TrackedPose> track) {
         return new CameraPath(track.stream().filter(TrackedPose::tracked)

@@ -14,14 +14,26 @@ package org.indoorar.tracking.synth;
  * @param blackLevel         grey level of the marker's black, default 30
  * @param whiteLevel         grey level of the marker's white, default 215
  * @param seed               seed of the textures, clutter and noise: the same seed gives the same video
+ * @param exposureMs         motion blur: the shutter stays open this long, centred on the frame's time
+ *                           (0: an instant, no motion blur; the default); the ground truth is the pose at
+ *                           the frame's time. Applies to {@link SyntheticVideo}, which knows the path.
+ * @param exposureSamples    motion blur: poses averaged over the exposure (odd, 3..31; default 7)
  */
 public record RenderSettings(double blurSigmaPx, double noiseSigma, int supersampling, double marginFraction,
-                             boolean lensDistortion, boolean clutter, int blackLevel, int whiteLevel, long seed) {
+                             boolean lensDistortion, boolean clutter, int blackLevel, int whiteLevel, long seed,
+                             double exposureMs, int exposureSamples) {
 
     public static final RenderSettings DEFAULT = new RenderSettings(0.7, 3, 4, 0.25, true, true, 30, 215, 1);
 
     /** No blur, no noise: for tests of geometry. */
     public static final RenderSettings CLEAN = new RenderSettings(0, 0, 4, 0.25, true, true, 30, 215, 1);
+
+    /** Settings without motion blur. */
+    public RenderSettings(double blurSigmaPx, double noiseSigma, int supersampling, double marginFraction,
+                          boolean lensDistortion, boolean clutter, int blackLevel, int whiteLevel, long seed) {
+        this(blurSigmaPx, noiseSigma, supersampling, marginFraction, lensDistortion, clutter, blackLevel, whiteLevel,
+                seed, 0, 7);
+    }
 
     public RenderSettings {
         if (blurSigmaPx < 0 || noiseSigma < 0 || !Double.isFinite(blurSigmaPx) || !Double.isFinite(noiseSigma)) {
@@ -36,30 +48,42 @@ public record RenderSettings(double blurSigmaPx, double noiseSigma, int supersam
         if (blackLevel < 0 || whiteLevel > 255 || blackLevel >= whiteLevel) {
             throw new IllegalArgumentException("need 0 <= blackLevel < whiteLevel <= 255");
         }
+        if (!(exposureMs >= 0) || !Double.isFinite(exposureMs)) {
+            throw new IllegalArgumentException("exposure must be 0 or more milliseconds, got " + exposureMs);
+        }
+        if (exposureSamples < 3 || exposureSamples > 31 || exposureSamples % 2 == 0) {
+            throw new IllegalArgumentException("exposure samples must be odd, 3..31, got " + exposureSamples);
+        }
+    }
+
+    /** Motion blur: the shutter open {@code ms} milliseconds, {@code samples} poses averaged. */
+    public RenderSettings withExposure(double ms, int samples) {
+        return new RenderSettings(blurSigmaPx, noiseSigma, supersampling, marginFraction, lensDistortion, clutter,
+                blackLevel, whiteLevel, seed, ms, samples);
     }
 
     public RenderSettings withBlur(double sigma) {
         return new RenderSettings(sigma, noiseSigma, supersampling, marginFraction, lensDistortion, clutter, blackLevel,
-                whiteLevel, seed);
+                whiteLevel, seed, exposureMs, exposureSamples);
     }
 
     public RenderSettings withNoise(double sigma) {
         return new RenderSettings(blurSigmaPx, sigma, supersampling, marginFraction, lensDistortion, clutter, blackLevel,
-                whiteLevel, seed);
+                whiteLevel, seed, exposureMs, exposureSamples);
     }
 
     public RenderSettings withLensDistortion(boolean on) {
         return new RenderSettings(blurSigmaPx, noiseSigma, supersampling, marginFraction, on, clutter, blackLevel,
-                whiteLevel, seed);
+                whiteLevel, seed, exposureMs, exposureSamples);
     }
 
     public RenderSettings withClutter(boolean on) {
         return new RenderSettings(blurSigmaPx, noiseSigma, supersampling, marginFraction, lensDistortion, on, blackLevel,
-                whiteLevel, seed);
+                whiteLevel, seed, exposureMs, exposureSamples);
     }
 
     public RenderSettings withSeed(long s) {
         return new RenderSettings(blurSigmaPx, noiseSigma, supersampling, marginFraction, lensDistortion, clutter,
-                blackLevel, whiteLevel, s);
+                blackLevel, whiteLevel, s, exposureMs, exposureSamples);
     }
 }

@@ -195,30 +195,29 @@ public final class SyntheticRenderer implements AutoCloseable {
      * @param label        a note for the frame, may be empty
      */
     public SyntheticFrame render(int index, long timeMs, Pose cameraInWorld, String label) {
-        Vec3 c = cameraInWorld.position();
-        Matrix3d rWc = new Matrix3d().set(cameraInWorld.rotation().toJoml());
-        Matrix3d rCw = new Matrix3d(rWc).transpose();
+        return render(index, timeMs, cameraInWorld, List.of(), label);
+    }
 
-        Mat canvas = background(c, rWc);
-
-        List<MarkerEntry> order = new ArrayList<>(scene.library().markers());
-        order.sort(Comparator.comparingDouble((MarkerEntry m) -> -m.location().distance(c)));
+    /**
+     * Renders one frame with motion blur: the optical images at the {@code exposure} poses (the
+     * camera's poses while the shutter is open) are averaged before blur and noise. The ground truth
+     * is {@code cameraInWorld}'s. With no exposure poses this is {@link #render(int, long, Pose, String)}.
+     */
+    public SyntheticFrame render(int index, long timeMs, Pose cameraInWorld, List<Pose> exposure, String label) {
         List<MarkerTruth> truths = new ArrayList<>();
-        for (MarkerEntry m : order) {
-            MarkerTruth t = drawMarker(canvas, m, c, rCw);
-            if (t != null) {
-                truths.add(t);
+        Mat out = optical(cameraInWorld, truths);
+        if (!exposure.isEmpty()) {
+            Mat acc = new Mat();
+            out.convertTo(acc, CvType.CV_32FC3);
+            out.release();
+            for (Pose p : exposure) {
+                Mat img = optical(p, new ArrayList<>());
+                Imgproc.accumulate(img, acc);
+                img.release();
             }
-        }
-        truths.sort(Comparator.comparingInt(MarkerTruth::markerId));
-
-        Mat out;
-        if (distort) {
             out = new Mat();
-            Imgproc.remap(canvas, out, mapX, mapY, Imgproc.INTER_LINEAR, Core.BORDER_REPLICATE);
-            canvas.release();
-        } else {
-            out = canvas;
+            acc.convertTo(out, CvType.CV_8UC3, 1.0 / (exposure.size() + 1));
+            acc.release();
         }
         if (settings.blurSigmaPx() > 0) {
             Imgproc.GaussianBlur(out, out, new Size(0, 0), settings.blurSigmaPx());
@@ -229,6 +228,33 @@ public final class SyntheticRenderer implements AutoCloseable {
         List<Integer> visible = truths.stream().filter(MarkerTruth::inFrame).map(MarkerTruth::markerId).toList();
         TrackedPose truth = new TrackedPose(index, timeMs, true, cameraInWorld, visible);
         return new SyntheticFrame(new Frame(index, timeMs, out), truth, truths, label);
+    }
+
+    /** The image through the lens at one pose, before blur and noise; the markers' truth is added to {@code truths}. */
+    private Mat optical(Pose cameraInWorld, List<MarkerTruth> truths) {
+        Vec3 c = cameraInWorld.position();
+        Matrix3d rWc = new Matrix3d().set(cameraInWorld.rotation().toJoml());
+        Matrix3d rCw = new Matrix3d(rWc).transpose();
+
+        Mat canvas = background(c, rWc);
+
+        List<MarkerEntry> order = new ArrayList<>(scene.library().markers());
+        order.sort(Comparator.comparingDouble((MarkerEntry m) -> -m.location().distance(c)));
+        for (MarkerEntry m : order) {
+            MarkerTruth t = drawMarker(canvas, m, c, rCw);
+            if (t != null) {
+                truths.add(t);
+            }
+        }
+        truths.sort(Comparator.comparingInt(MarkerTruth::markerId));
+
+        if (!distort) {
+            return canvas;
+        }
+        Mat out = new Mat();
+        Imgproc.remap(canvas, out, mapX, mapY, Imgproc.INTER_LINEAR, Core.BORDER_REPLICATE);
+        canvas.release();
+        return out;
     }
 
     // ---------------------------------------------------------------------------------------------

@@ -11,7 +11,8 @@ import org.indoorar.tracking.video.VideoSource;
  *
  * <p>Use {@link #render(int)} for random access (a benchmark), or the {@link VideoSource} side
  * ({@link #open()}, {@link #next()}) to feed a tracker exactly like a recorded video, and
- * {@link #lastTruth()} for the truth of the frame {@link #next()} returned last. Frames are
+ * {@link #lastTruth()} for the truth of the frame {@link #next()} returned last. With
+ * {@link RenderSettings#exposureMs()} set, each frame is motion-blurred along the path. Frames are
  * deterministic: the same renderer settings and path give the same pixels.
  *
  * <p>Not thread-safe; {@link #close()} closes the renderer.
@@ -54,7 +55,22 @@ public final class SyntheticVideo implements VideoSource {
     /** Renders frame {@code i} (0-based) with its truth; the caller releases the frame. */
     public SyntheticFrame render(int i) {
         CameraPath.Step s = path.steps().get(i);
-        return renderer.render(i, s.timeMs(), s.cameraInWorld(), s.label());
+        RenderSettings rs = renderer.settings();
+        if (rs.exposureMs() <= 0) {
+            return renderer.render(i, s.timeMs(), s.cameraInWorld(), s.label());
+        }
+        // motion blur: the poses while the shutter is open, centred on the frame's time (the centre itself is
+        // the frame's pose, rendered by the renderer as the truth)
+        int n = rs.exposureSamples();
+        java.util.List<org.indoorar.config.geom.Pose> open = new java.util.ArrayList<>();
+        for (int j = 0; j < n; j++) {
+            if (j == n / 2) {
+                continue;
+            }
+            double t = s.timeMs() + rs.exposureMs() * ((double) j / (n - 1) - 0.5);
+            open.add(path.poseAt(t));
+        }
+        return renderer.render(i, s.timeMs(), s.cameraInWorld(), open, s.label());
     }
 
     @Override

@@ -319,4 +319,77 @@ class SyntheticRendererTest {
             i.frame().release();
         }
     }
+
+    /**
+     * Motion blur: a camera sliding sideways at 1 m/s past a frontal marker, 20 ms exposure centred on
+     * the frame's time. The smear is symmetric about the true pose, so the dark area and centroid still
+     * match the truth, while the marker is spread along the motion by about 8 px.
+     */
+    @Test
+    void motionBlurSmearsAboutTheTruePose() {
+        MarkerEntry m = oneMarker();
+        MarkerLibrary one = new MarkerLibrary(null, ArucoDictionary.DICT_4X4_50, List.of(m));
+        CameraIntrinsics k = CameraIntrinsics.ideal(640, 480, 60);
+        RenderSettings clean = RenderSettings.CLEAN.withClutter(false);
+        double[] moments = sourceMoments(m.markerId());
+        List<CameraPath.Step> steps = new ArrayList<>();
+        for (int i = 0; i < 3; i++) {
+            steps.add(new CameraPath.Step(40L * i, frontal(m, 1.4, -0.04 + 0.04 * i, 0), ""));
+        }
+        CameraPath path = new CameraPath(steps);
+        SynthScene scene = SynthScene.aroundMarkers(one, 1.5, 1.2);
+        double[] sharp;
+        double[] smeared;
+        double sharpSpread;
+        double smearSpread;
+        try (SyntheticVideo still = new SyntheticVideo("sharp", new SyntheticRenderer(scene, k, clean), path, 25);
+             SyntheticVideo moving = new SyntheticVideo("blurred",
+                     new SyntheticRenderer(scene, k, clean.withExposure(20, 9)), path, 25)) {
+            SyntheticFrame a = still.render(1);
+            SyntheticFrame b = moving.render(1);
+            assertThat(b.truth().pose()).isEqualTo(a.truth().pose());
+            Mat ga = new Mat();
+            Mat gb = new Mat();
+            Imgproc.cvtColor(a.frame().image(), ga, Imgproc.COLOR_BGR2GRAY);
+            Imgproc.cvtColor(b.frame().image(), gb, Imgproc.COLOR_BGR2GRAY);
+            MarkerTruth t = a.marker(m.markerId()).orElseThrow();
+            sharp = darkness(ga, t, clean, moments);
+            smeared = darkness(gb, t, clean, moments);
+            sharpSpread = edgeWidth(ga, t);
+            smearSpread = edgeWidth(gb, t);
+            a.frame().release();
+            b.frame().release();
+        }
+        System.out.printf(Locale.ROOT, "motion blur: centroid error %.4f %.4f px, area %.5f; edge width %.1f -> %.1f px%n",
+                smeared[0], smeared[1], smeared[2], sharpSpread, smearSpread);
+        assertThat(Math.abs(smeared[0])).isLessThan(0.05);
+        assertThat(Math.abs(smeared[1])).isLessThan(0.05);
+        assertThat(Math.abs(smeared[2])).isLessThan(0.005);
+        // 1 m/s for 20 ms at 1.4 m with f = 554 px: a smear of 7.9 px
+        assertThat(smearSpread - sharpSpread).isBetween(5.0, 10.0);
+        assertThat(Math.abs(sharp[0])).isLessThan(0.02);
+    }
+
+    /** Width (px) of the left edge of the marker's margin along the middle row: where the grey level is 10..90 % of its step. */
+    private static double edgeWidth(Mat grey, MarkerTruth t) {
+        int row = (int) Math.round((t.y(0) + t.y(3)) / 2);
+        double side = t.x(1) - t.x(0);
+        int x0 = (int) Math.floor(t.x(0) - 0.25 * side - 12);
+        int x1 = (int) Math.ceil(t.x(0) - 0.25 * side + 12);
+        double lo = Double.MAX_VALUE;
+        double hi = -Double.MAX_VALUE;
+        for (int x = x0; x <= x1; x++) {
+            double v = grey.get(row, x)[0];
+            lo = Math.min(lo, v);
+            hi = Math.max(hi, v);
+        }
+        int n = 0;
+        for (int x = x0; x <= x1; x++) {
+            double f = (grey.get(row, x)[0] - lo) / (hi - lo);
+            if (f > 0.1 && f < 0.9) {
+                n++;
+            }
+        }
+        return n;
+    }
 }

@@ -83,6 +83,10 @@ public final class SynthVideoCommand implements Callable<Integer> {
             description = "Gaussian noise, grey levels (default ${DEFAULT-VALUE})")
     double noise;
 
+    @Option(names = "--exposure-ms", defaultValue = "0", paramLabel = "MS",
+            description = "Motion blur: shutter time in ms, centred on each frame's time (default ${DEFAULT-VALUE}: none)")
+    double exposureMs;
+
     @Option(names = "--no-distortion", description = "Ignore the intrinsics' lens distortion")
     boolean noDistortion;
 
@@ -107,6 +111,10 @@ public final class SynthVideoCommand implements Callable<Integer> {
     @Option(names = "--library-out", paramLabel = "FILE",
             description = "With --scenario: write the scenario's marker library (XML) here")
     Path libraryOut;
+
+    @Option(names = "--camera-out", paramLabel = "FILE",
+            description = "Write the intrinsics the video was rendered with (.yml or .xml), for tracking it")
+    Path cameraOut;
 
     @Override
     public Integer call() {
@@ -134,7 +142,7 @@ public final class SynthVideoCommand implements Callable<Integer> {
         RenderSettings rs;
         try {
             rs = RenderSettings.DEFAULT.withBlur(blur).withNoise(noise).withLensDistortion(!noDistortion)
-                    .withClutter(!noClutter).withSeed(seed);
+                    .withClutter(!noClutter).withSeed(seed).withExposure(exposureMs, 7);
         } catch (IllegalArgumentException e) {
             throw new UserError(e.getMessage());
         }
@@ -194,6 +202,15 @@ public final class SynthVideoCommand implements Callable<Integer> {
                 throw new UserError(libraryOut + ": cannot write the library: " + e.getMessage(), e);
             }
             o.println("wrote " + libraryOut);
+        }
+        if (cameraOut != null) {
+            try {
+                org.indoorar.tracking.camera.IntrinsicsFiles.write(cameraOut, k,
+                        java.util.Map.of("info", "the camera of the synthetic video " + out.getFileName()));
+            } catch (IOException e) {
+                throw new UserError(cameraOut + ": cannot write: " + e.getMessage(), e);
+            }
+            o.println("wrote " + cameraOut);
         }
         double secs = (System.nanoTime() - t0) / 1e9;
         o.printf(Locale.ROOT, "wrote %s (%d frames, %dx%d, %.1f fps) and %s in %.1f s (%.0f ms a frame)%n", out, n,

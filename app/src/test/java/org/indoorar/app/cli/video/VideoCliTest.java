@@ -26,9 +26,10 @@ class VideoCliTest {
         Path avi = dir.resolve("still.avi");
         Path lib = dir.resolve("lib.xml");
         CliRun r = CliRun.of("synth-video", "--scenario", "still:2:4", "--size", "320x240", "--out", avi.toString(),
-                "--library-out", lib.toString());
+                "--library-out", lib.toString(), "--camera-out", dir.resolve("cam.xml").toString());
         assertThat(r.exitCode()).as(r.err()).isZero();
         assertThat(r.out()).contains("4 frames, 320x240");
+        assertThat(IntrinsicsFiles.read(dir.resolve("cam.xml"))).isEqualTo(CameraIntrinsics.ideal(320, 240, 60));
         List<TrackedPose> truth = PoseCsv.read(dir.resolve("still.truth.csv"));
         assertThat(truth).hasSize(4);
         assertThat(truth.get(0).markers()).containsExactly(3, 7);
@@ -41,7 +42,8 @@ class VideoCliTest {
         // the same camera path rendered again from the library and the truth as a trajectory
         Path again = dir.resolve("again.avi");
         CliRun r2 = CliRun.of("synth-video", "--library", lib.toString(), "--trajectory",
-                dir.resolve("still.truth.csv").toString(), "--size", "320x240", "--out", again.toString());
+                dir.resolve("still.truth.csv").toString(), "--size", "320x240", "--exposure-ms", "10", "--out",
+                again.toString());
         assertThat(r2.exitCode()).as(r2.err()).isZero();
         assertThat(PoseCsv.read(dir.resolve("again.truth.csv"))).hasSize(4);
     }
