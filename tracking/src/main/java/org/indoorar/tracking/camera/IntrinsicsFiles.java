@@ -35,6 +35,10 @@ public final class IntrinsicsFiles {
     private IntrinsicsFiles() {
     }
 
+    /** The keys this class reads; any other key may hold anything. */
+    private static final java.util.Set<String> NEEDED = java.util.Set.of("image_width", "image_height", "camera_matrix",
+            "distortion_coefficients");
+
     /** The file formats. */
     public enum Format {
         YAML, XML;
@@ -219,10 +223,15 @@ public final class IntrinsicsFiles {
                 String rest = t.substring(colon + 1).strip();
                 int line = i;
                 int col = colon + 2 + (t.length() - colon - 1 - t.substring(colon + 1).stripLeading().length());
-                if (rest.startsWith("!!opencv-matrix") || rest.isEmpty()) {
+                boolean needed = NEEDED.contains(key);
+                if (rest.startsWith("!!opencv-matrix")) {
                     out.put(key, readMatrix(key, line));
-                } else if (rest.startsWith("!!")) {
-                    throw error(line, col, key + " has the type " + rest + "; only opencv-matrix is understood");
+                } else if (rest.startsWith("!!") || rest.isEmpty()) {
+                    if (needed) {
+                        throw error(line, col, key + " must be an opencv-matrix or a number, it is "
+                                + (rest.isEmpty() ? "a nested block" : "of type " + rest));
+                    }
+                    skipBlock(); // another type (opencv-nd-matrix, a map, a sequence): not ours, read past it
                 } else if (rest.startsWith("[")) {
                     readFlow(rest, line, col); // a sequence we do not need: read past it
                 } else {
@@ -230,6 +239,17 @@ public final class IntrinsicsFiles {
                 }
             }
             return out;
+        }
+
+        /** Advances past the indented lines that follow a key. */
+        private void skipBlock() {
+            while (i + 1 < lines.length) {
+                String t = stripComment(lines[i + 1]).stripTrailing();
+                if (!t.isBlank() && !Character.isWhitespace(t.charAt(0)) && !t.startsWith("- ")) {
+                    return;
+                }
+                i++;
+            }
         }
 
         private MatrixNode readMatrix(String key, int keyLine) {

@@ -93,6 +93,55 @@ class IntrinsicsFilesTest {
         assertThat(IntrinsicsFiles.read(f)).isEqualTo(none);
     }
 
+    /** What OpenCV's calibration sample writes besides the intrinsics (n-d matrices, sequences, comments) is read past. */
+    @Test
+    void readsPastTheCalibrationSamplesOtherOutput() throws Exception {
+        Path f = dir.resolve("out_camera_data.yml");
+        Files.writeString(f, """
+                %YAML:1.0
+                ---
+                calibration_time: "Sun 13 Dec 2026 10:00:00 UTC"
+                nr_of_frames: 2
+                image_width: 1280
+                image_height: 720
+                board_width: 9
+                board_height: 6
+                square_size: 2.5e-02
+                # flags:  +fix_principal_point
+                flags: 4
+                fisheye_model: 0
+                camera_matrix: !!opencv-matrix
+                   rows: 3
+                   cols: 3
+                   dt: d
+                   data: [ 9.1e+02, 0., 6.4e+02, 0., 9.1e+02, 3.6e+02, 0., 0.,
+                       1. ]
+                distortion_coefficients: !!opencv-matrix
+                   rows: 5
+                   cols: 1
+                   dt: d
+                   data: [ 1.0e-01, -2.0e-01, 0., 0., 5.0e-02 ]
+                avg_reprojection_error: 3.2e-01
+                per_view_reprojection_errors: !!opencv-matrix
+                   rows: 2
+                   cols: 1
+                   dt: f
+                   data: [ 3.1e-01, 3.3e-01 ]
+                image_points: !!opencv-nd-matrix
+                   sizes: [ 2, 54, 1 ]
+                   dt: "2f"
+                   data: [ 1., 2., 3., 4. ]
+                grid_points:
+                   - 0.
+                   - 1.
+                """);
+        CameraIntrinsics k = IntrinsicsFiles.read(f);
+        assertThat(k.width()).isEqualTo(1280);
+        assertThat(k.fx()).isEqualTo(910);
+        assertThat(k.cy()).isEqualTo(360);
+        assertThat(k.distortion()).containsExactly(0.1, -0.2, 0, 0, 0.05);
+    }
+
     @Test
     void badYamlNamesLineAndColumn() throws Exception {
         Path f = dir.resolve("bad.yml");
