@@ -202,7 +202,9 @@ public final class GltfBuilder {
             ByteBuffer buf = ByteBuffer.allocate(1 << 20).order(ByteOrder.LITTLE_ENDIAN);
             for (BinPart part : layout.parts) {
                 part.write(buf, out);
-                while (buf.position() % 4 != 0) {
+                // Every part starts on a multiple of 4 in the BIN chunk: pad by the part's own length
+                // (the staging buffer's position says nothing about the file offset after a flush).
+                for (long pad = (4 - part.length() % 4) % 4; pad > 0; pad--) {
                     flushIfFull(buf, out, 1);
                     buf.put((byte) 0);
                 }

@@ -223,4 +223,29 @@ class GltfBuilderTest {
         assertThat(Json.write(List.of(5_039_511.305, 1.0, 0.1f, 3))).isEqualTo("[5039511.305,1,0.1,3]");
         assertThat(Double.parseDouble(Json.write(0.1 + 0.2))).isEqualTo(0.1 + 0.2);
     }
+
+    @Test
+    void manySmallMeshesKeepTheirOffsetsBeyondTheStagingBuffer() throws IOException {
+        // 3 short indices = 6 bytes, padded to 8: alignment must follow the file, not the 1 MiB staging buffer.
+        GltfBuilder b = new GltfBuilder();
+        int n = 40_000;
+        for (int i = 0; i < n; i++) {
+            float[] pos = {i, 0, 0, i, 1, 0, i, 0, 1};
+            int m = b.addMesh(Mesh.of(null, Primitive.triangles(pos, null, new int[] {0, 2, 1}, -1)));
+            b.addNode(Node.ofMesh("m" + i, m));
+        }
+        Path file = dir.resolve("many.glb");
+        b.write(file);
+        assertThat(Files.size(file)).isGreaterThan(2L << 20);
+        Spatial root = load(file);
+        for (int i : new int[] {0, 1, 20_000, 35_001, n - 1}) {
+            Geometry g = firstGeometry(named(root, "m" + i).get(0));
+            com.jme3.scene.Mesh mesh = g.getMesh();
+            assertThat(mesh.getIndexBuffer().get(1)).as("mesh %d index", i).isEqualTo(2);
+            assertThat(mesh.getIndexBuffer().get(2)).isEqualTo(1);
+            FloatBuffer pos = (FloatBuffer) mesh.getBuffer(VertexBuffer.Type.Position).getData();
+            assertThat(pos.get(3)).as("mesh %d x", i).isEqualTo((float) i);
+            assertThat(pos.get(4)).isEqualTo(1f);
+        }
+    }
 }
