@@ -225,20 +225,22 @@ class GltfBuilderTest {
     }
 
     @Test
-    void manySmallMeshesKeepTheirOffsetsBeyondTheStagingBuffer() throws IOException {
-        // 3 short indices = 6 bytes, padded to 8: alignment must follow the file, not the 1 MiB staging buffer.
+    void partsKeepTheirOffsetsAcrossTheStagingBufferBoundary() throws IOException {
+        // Mesh A (non-indexed points) fills the BIN chunk so that mesh B's 16-bit indices start 4 bytes
+        // before the 1 MiB staging buffer's end; mesh C follows. Alignment must follow the file offset.
         GltfBuilder b = new GltfBuilder();
-        int n = 40_000;
-        for (int i = 0; i < n; i++) {
+        int na = (1_048_572 - 36) / 12;
+        int a = b.addMesh(Mesh.of("A", new Primitive(PrimitiveMode.POINTS, new float[na * 3], null, null, null, null, -1)));
+        b.addNode(Node.ofMesh("A", a));
+        for (int i = 0; i < 50; i++) {
             float[] pos = {i, 0, 0, i, 1, 0, i, 0, 1};
             int m = b.addMesh(Mesh.of(null, Primitive.triangles(pos, null, new int[] {0, 2, 1}, -1)));
             b.addNode(Node.ofMesh("m" + i, m));
         }
         Path file = dir.resolve("many.glb");
         b.write(file);
-        assertThat(Files.size(file)).isGreaterThan(2L << 20);
         Spatial root = load(file);
-        for (int i : new int[] {0, 1, 20_000, 35_001, n - 1}) {
+        for (int i = 0; i < 50; i++) {
             Geometry g = firstGeometry(named(root, "m" + i).get(0));
             com.jme3.scene.Mesh mesh = g.getMesh();
             assertThat(mesh.getIndexBuffer().get(1)).as("mesh %d index", i).isEqualTo(2);
