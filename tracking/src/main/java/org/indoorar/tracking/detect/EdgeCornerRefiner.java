@@ -19,8 +19,8 @@ import org.opencv.core.Mat;
  * clutter or glare in the band counts little. Each pixel enters at its own position: there is no
  * interpolation, and no bias from the phase of the pixel grid. Pixels are moved into ideal
  * (undistorted) pixels first, where the border edges are straight; each corner is the intersection
- * of its two edges' lines, moved back into raw pixels. A second pass fits again in a narrower band
- * centred on the fitted edges.
+ * of its two edges' lines, moved back into raw pixels. A second pass fits again in the band centred
+ * on the fitted edges, unless the first moved no edge end by more than 0.2 px.
  *
  * <p>On the synthetic benchmark (blur 0.7 px, noise 3 grey levels, JPEG) the corners land within
  * about 0.02 px of the true projection on average, against about 0.75 px for OpenCV's corners.
@@ -70,6 +70,9 @@ public final class EdgeCornerRefiner {
      */
     public record Result(MarkerDetection detection, boolean refined, double edgeResidual) {
     }
+
+    /** A pass that moved no edge end further than this (pixels) ends the refinement. */
+    private static final double SETTLED_PX = 0.2;
 
     private final Settings settings;
 
@@ -135,6 +138,9 @@ public final class EdgeCornerRefiner {
             }
             corners = fit.corners;
             rms = fit.rms;
+            if (fit.maxMovePx() < SETTLED_PX) {
+                break; // the band was already centred on the edges: another pass would change nothing
+            }
         }
         double allowed = search + 1.5;
         for (int i = 0; i < 4; i++) {
@@ -147,7 +153,8 @@ public final class EdgeCornerRefiner {
         return new Result(rough.withCorners(corners), true, rms);
     }
 
-    private record Fit(double[] corners, double rms) {
+    /** Corners of one pass, the edge-model residual, and how far (pixels) the pass moved the furthest edge end. */
+    private record Fit(double[] corners, double rms, double maxMovePx) {
     }
 
     /** One fit pass from the given corners (raw pixels); null when an edge cannot be fitted. */
@@ -171,6 +178,7 @@ public final class EdgeCornerRefiner {
         double sign = area >= 0 ? 1 : -1;
         double[][] lines = new double[4][];
         double sumSq = 0;
+        double maxMove = 0;
         for (int e = 0; e < 4; e++) {
             int f = (e + 1) % 4;
             double[] line = fitEdge(patch, lens, c[2 * e], c[2 * e + 1], c[2 * f], c[2 * f + 1],
@@ -180,6 +188,7 @@ public final class EdgeCornerRefiner {
             }
             lines[e] = line;
             sumSq += line[3] * line[3];
+            maxMove = Math.max(maxMove, line[4]);
         }
         double[] out = new double[8];
         for (int i = 0; i < 4; i++) {
@@ -195,7 +204,7 @@ public final class EdgeCornerRefiner {
             out[2 * i] = p[0];
             out[2 * i + 1] = p[1];
         }
-        return new Fit(out, Math.sqrt(sumSq / 4));
+        return new Fit(out, Math.sqrt(sumSq / 4), maxMove);
     }
 
     /**
@@ -268,7 +277,9 @@ public final class EdgeCornerRefiner {
         double[] w = new double[m];
         java.util.Arrays.fill(w, 1.0);
         double lambda = 1e-3;
-        double cost = cost(par, ss, ds, vs, w, m);
+        double[] res = new double[m];
+        double[] trialRes = new double[m];
+        double cost = cost(par, ss, ds, vs, w, m, res);
         double[] jtj = new double[25];
         double[] jtr = new double[5];
         double[] jr = new double[5];
@@ -307,7 +318,7 @@ public final class EdgeCornerRefiner {
                         trial[a] = par[a] + step[a];
                     }
                     if (trial[4] > 0.02) {
-                        newCost = cost(trial, ss, ds, vs, w, m);
+                        newCost = cost(trial, ss, ds, vs, w, m, trialRes);
                     }
                 }
                 if (newCost < cost) {
@@ -318,23 +329,25 @@ public final class EdgeCornerRefiner {
             if (!(newCost < cost)) {
                 break;
             }
-            boolean small = Math.abs(step[0]) < 1e-4 && Math.abs(step[1]) < 1e-6;
+            boolean small = Math.abs(step[0]) < 1e-3 && Math.abs(step[1]) < 1e-5;
             System.arraycopy(trial, 0, par, 0, 5);
             lambda = Math.max(1e-6, lambda / 10);
-            // Huber weights on the grey residuals, from the residuals' median absolute value.
-            double[] abs = new double[m];
-            double contrastNow = par[3] - par[2];
+            double[] swap = res;
+            res = trialRes;
+            trialRes = swap;
+            // Huber weights on the grey residuals, the scale from their mean absolute value
+            // (1.25 times it is the sigma of Gaussian noise).
+            double sumAbs = 0;
             for (int i = 0; i < m; i++) {
-                abs[i] = Math.abs(vs[i] - (par[2] + contrastNow * cover(ds[i] - par[0] - par[1] * ss[i], par[4])));
+                sumAbs += Math.abs(res[i]);
             }
-            double[] sorted = abs.clone();
-            java.util.Arrays.sort(sorted, 0, m);
-            double sigma = Math.max(1.0, 1.4826 * sorted[m / 2]);
-            double kHuber = 2.5 * sigma;
+            double kHuber = 2.5 * Math.max(1.0, 1.2533 * sumAbs / m);
+            cost = 0;
             for (int i = 0; i < m; i++) {
-                w[i] = abs[i] <= kHuber ? 1.0 : kHuber / abs[i];
+                double a = Math.abs(res[i]);
+                w[i] = a <= kHuber ? 1.0 : kHuber / a;
+                cost += w[i] * res[i] * res[i];
             }
-            cost = cost(par, ss, ds, vs, w, m);
             if (small) {
                 break;
             }
@@ -354,16 +367,18 @@ public final class EdgeCornerRefiner {
         dy /= dl;
         double la = sign * dy;
         double lb = -sign * dx;
-        return new double[] {la, lb, la * px + lb * py, Math.sqrt(cost / m)};
+        return new double[] {la, lb, la * px + lb * py, Math.sqrt(cost / m), Math.abs(par[0]) + Math.abs(par[1]) * len / 2};
     }
 
     private static final double INV_SQRT_2PI = 1 / Math.sqrt(2 * Math.PI);
 
-    private static double cost(double[] par, double[] ss, double[] ds, double[] vs, double[] w, int m) {
+    /** Weighted sum of squared grey residuals of the edge model; the residuals go into {@code res}. */
+    private static double cost(double[] par, double[] ss, double[] ds, double[] vs, double[] w, int m, double[] res) {
         double contrast = par[3] - par[2];
         double sum = 0;
         for (int i = 0; i < m; i++) {
             double r = vs[i] - (par[2] + contrast * cover(ds[i] - par[0] - par[1] * ss[i], par[4]));
+            res[i] = r;
             sum += w[i] * r * r;
         }
         return sum;
@@ -386,12 +401,46 @@ public final class EdgeCornerRefiner {
         return z * cdf + phi(z);
     }
 
+    /** The standard normal density, from a table (linear interpolation; error below 1e-7). */
     private static double phi(double z) {
-        return Math.exp(-0.5 * z * z) * INV_SQRT_2PI;
+        return lookup(PHI_TABLE, z, 0);
     }
 
-    /** The standard normal distribution function (Abramowitz and Stegun 7.1.26, error below 1.5e-7). */
+    private static final double TABLE_RANGE = 8;
+    private static final int TABLE_PER_UNIT = 512;
+    private static final double[] CDF_TABLE = table(true);
+    private static final double[] PHI_TABLE = table(false);
+
+    private static double[] table(boolean cdf) {
+        int n = (int) (2 * TABLE_RANGE * TABLE_PER_UNIT) + 1;
+        double[] t = new double[n];
+        for (int i = 0; i < n; i++) {
+            double z = -TABLE_RANGE + i / (double) TABLE_PER_UNIT;
+            t[i] = cdf ? normalCdfExact(z) : Math.exp(-0.5 * z * z) * INV_SQRT_2PI;
+        }
+        return t;
+    }
+
+    private static double lookup(double[] table, double z, double high) {
+        double u = (z + TABLE_RANGE) * TABLE_PER_UNIT;
+        if (!(u > 0)) {
+            return table[0];
+        }
+        if (u >= table.length - 1) {
+            return high == 0 ? 0 : table[table.length - 1];
+        }
+        int i = (int) u;
+        double f = u - i;
+        return table[i] + (table[i + 1] - table[i]) * f;
+    }
+
+    /** The standard normal distribution function, from a table (error below 2e-7). */
     static double normalCdf(double z) {
+        return lookup(CDF_TABLE, z, 1);
+    }
+
+    /** The standard normal distribution function by Abramowitz and Stegun 7.1.26 (error below 1.5e-7). */
+    static double normalCdfExact(double z) {
         double x = Math.abs(z) / Math.sqrt(2);
         double t = 1 / (1 + 0.3275911 * x);
         double y = 1 - (((((1.061405429 * t - 1.453152027) * t) + 1.421413741) * t - 0.284496736) * t + 0.254829592)
