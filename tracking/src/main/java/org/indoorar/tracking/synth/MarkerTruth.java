@@ -28,6 +28,23 @@ public record MarkerTruth(int markerId, double[] corners, Pose cameraFromMarker,
         return corners.clone();
     }
 
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof MarkerTruth t && markerId == t.markerId && java.util.Arrays.equals(corners, t.corners)
+                && cameraFromMarker.equals(t.cameraFromMarker) && distanceMetres == t.distanceMetres && inFrame == t.inFrame;
+    }
+
+    @Override
+    public int hashCode() {
+        return java.util.Objects.hash(markerId, java.util.Arrays.hashCode(corners), cameraFromMarker, distanceMetres, inFrame);
+    }
+
+    @Override
+    public String toString() {
+        return "MarkerTruth[id=" + markerId + ", corners=" + java.util.Arrays.toString(corners) + ", T_CM="
+                + cameraFromMarker + ", distance=" + distanceMetres + " m, inFrame=" + inFrame + "]";
+    }
+
     /** Corner i's x (0..3). */
     public double x(int i) {
         return corners[2 * i];

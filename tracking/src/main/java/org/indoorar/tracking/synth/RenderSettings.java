@@ -18,10 +18,14 @@ package org.indoorar.tracking.synth;
  *                           (0: an instant, no motion blur; the default); the ground truth is the pose at
  *                           the frame's time. Applies to {@link SyntheticVideo}, which knows the path.
  * @param exposureSamples    motion blur: poses averaged over the exposure (odd, 3..31; default 7)
+ * @param unevenLight        uneven illumination, 0..0.5 (0: uniform, the default): the frame darkens
+ *                           toward its corners by this share (vignetting) and the light on each marker
+ *                           varies linearly across it by plus or minus half of it, in a direction fixed
+ *                           per marker (as a lamp to one side would light it)
  */
 public record RenderSettings(double blurSigmaPx, double noiseSigma, int supersampling, double marginFraction,
                              boolean lensDistortion, boolean clutter, int blackLevel, int whiteLevel, long seed,
-                             double exposureMs, int exposureSamples) {
+                             double exposureMs, int exposureSamples, double unevenLight) {
 
     public static final RenderSettings DEFAULT = new RenderSettings(0.7, 3, 4, 0.25, true, true, 30, 215, 1);
 
@@ -32,7 +36,7 @@ public record RenderSettings(double blurSigmaPx, double noiseSigma, int supersam
     public RenderSettings(double blurSigmaPx, double noiseSigma, int supersampling, double marginFraction,
                           boolean lensDistortion, boolean clutter, int blackLevel, int whiteLevel, long seed) {
         this(blurSigmaPx, noiseSigma, supersampling, marginFraction, lensDistortion, clutter, blackLevel, whiteLevel,
-                seed, 0, 7);
+                seed, 0, 7, 0);
     }
 
     public RenderSettings {
@@ -54,36 +58,45 @@ public record RenderSettings(double blurSigmaPx, double noiseSigma, int supersam
         if (exposureSamples < 3 || exposureSamples > 31 || exposureSamples % 2 == 0) {
             throw new IllegalArgumentException("exposure samples must be odd, 3..31, got " + exposureSamples);
         }
+        if (!(unevenLight >= 0) || unevenLight > 0.5) {
+            throw new IllegalArgumentException("uneven light must be 0..0.5, got " + unevenLight);
+        }
+    }
+
+    /** Uneven illumination of the given strength (0..0.5). */
+    public RenderSettings withUnevenLight(double strength) {
+        return new RenderSettings(blurSigmaPx, noiseSigma, supersampling, marginFraction, lensDistortion, clutter,
+                blackLevel, whiteLevel, seed, exposureMs, exposureSamples, strength);
     }
 
     /** Motion blur: the shutter open {@code ms} milliseconds, {@code samples} poses averaged. */
     public RenderSettings withExposure(double ms, int samples) {
         return new RenderSettings(blurSigmaPx, noiseSigma, supersampling, marginFraction, lensDistortion, clutter,
-                blackLevel, whiteLevel, seed, ms, samples);
+                blackLevel, whiteLevel, seed, ms, samples, unevenLight);
     }
 
     public RenderSettings withBlur(double sigma) {
         return new RenderSettings(sigma, noiseSigma, supersampling, marginFraction, lensDistortion, clutter, blackLevel,
-                whiteLevel, seed, exposureMs, exposureSamples);
+                whiteLevel, seed, exposureMs, exposureSamples, unevenLight);
     }
 
     public RenderSettings withNoise(double sigma) {
         return new RenderSettings(blurSigmaPx, sigma, supersampling, marginFraction, lensDistortion, clutter, blackLevel,
-                whiteLevel, seed, exposureMs, exposureSamples);
+                whiteLevel, seed, exposureMs, exposureSamples, unevenLight);
     }
 
     public RenderSettings withLensDistortion(boolean on) {
         return new RenderSettings(blurSigmaPx, noiseSigma, supersampling, marginFraction, on, clutter, blackLevel,
-                whiteLevel, seed, exposureMs, exposureSamples);
+                whiteLevel, seed, exposureMs, exposureSamples, unevenLight);
     }
 
     public RenderSettings withClutter(boolean on) {
         return new RenderSettings(blurSigmaPx, noiseSigma, supersampling, marginFraction, lensDistortion, on, blackLevel,
-                whiteLevel, seed, exposureMs, exposureSamples);
+                whiteLevel, seed, exposureMs, exposureSamples, unevenLight);
     }
 
     public RenderSettings withSeed(long s) {
         return new RenderSettings(blurSigmaPx, noiseSigma, supersampling, marginFraction, lensDistortion, clutter,
-                blackLevel, whiteLevel, s, exposureMs, exposureSamples);
+                blackLevel, whiteLevel, s, exposureMs, exposureSamples, unevenLight);
     }
 }

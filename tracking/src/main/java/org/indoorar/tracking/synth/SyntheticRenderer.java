@@ -83,6 +83,7 @@ public final class SyntheticRenderer implements AutoCloseable {
     private final double[] rayX;
     private final double[] rayY;
     private final Map<Long, MarkerImage> markerImages = new HashMap<>();
+    private Mat vignette;
 
     private record MarkerImage(Mat image, int marginPx) {
     }
@@ -218,6 +219,13 @@ public final class SyntheticRenderer implements AutoCloseable {
             out = new Mat();
             acc.convertTo(out, CvType.CV_8UC3, 1.0 / (exposure.size() + 1));
             acc.release();
+        }
+        if (settings.unevenLight() > 0) {
+            Mat f = new Mat();
+            out.convertTo(f, CvType.CV_32FC3);
+            Core.multiply(f, vignette(), f);
+            f.convertTo(out, CvType.CV_8UC3);
+            f.release();
         }
         if (settings.blurSigmaPx() > 0) {
             Imgproc.GaussianBlur(out, out, new Size(0, 0), settings.blurSigmaPx());
@@ -410,6 +418,11 @@ public final class SyntheticRenderer implements AutoCloseable {
         Mat printed = new Mat();
         double scale = (settings.whiteLevel() - settings.blackLevel()) / 255.0;
         Core.addWeighted(lo, scale, loMask, settings.blackLevel(), 0, printed);
+        if (settings.unevenLight() > 0) {
+            Mat gain = lightAcross(m.markerId(), hm, bw, bh, total, k);
+            Core.multiply(printed, gain, printed);
+            gain.release();
+        }
         Mat roi = canvas.submat(new Rect(bx0, by0, bw, bh));
         Mat roiF = new Mat();
         roi.convertTo(roiF, CvType.CV_32FC3);
@@ -428,6 +441,61 @@ public final class SyntheticRenderer implements AutoCloseable {
             t.release();
         }
         return truth;
+    }
+
+    /**
+     * The light on a marker: a linear ramp across the marker (in its own plane) of plus or minus half
+     * of {@link RenderSettings#unevenLight()}, in a direction fixed per marker id and seed. Sampled at
+     * the low-resolution pixels of the marker's box through the inverse of its homography.
+     */
+    private Mat lightAcross(int markerId, Mat hiFromSource, int bw, int bh, int sourceSize, int k) {
+        long h = (settings.seed() * 0x9E3779B97F4A7C15L) ^ (markerId * 0xC2B2AE3D27D4EB4FL);
+        double angle = ((h >>> 11) & 0xFFFF) / 65536.0 * 2 * Math.PI;
+        double dx = Math.cos(angle);
+        double dy = Math.sin(angle);
+        double half = settings.unevenLight() / 2;
+        Mat inv = hiFromSource.inv();
+        double[] hi = new double[9];
+        inv.get(0, 0, hi);
+        inv.release();
+        float[] g = new float[bw * bh];
+        double c = (sourceSize - 1) / 2.0;
+        for (int y = 0, i = 0; y < bh; y++) {
+            double vy = (y + 0.5) * k - 0.5;
+            for (int x = 0; x < bw; x++, i++) {
+                double vx = (x + 0.5) * k - 0.5;
+                double w = hi[6] * vx + hi[7] * vy + hi[8];
+                double sx = (hi[0] * vx + hi[1] * vy + hi[2]) / w;
+                double sy = (hi[3] * vx + hi[4] * vy + hi[5]) / w;
+                double t = ((sx - c) * dx + (sy - c) * dy) / c; // -1..1 across the marker
+                g[i] = (float) (1 + half * Math.max(-1.5, Math.min(1.5, t)));
+            }
+        }
+        Mat gain = new Mat(bh, bw, CvType.CV_32FC1);
+        gain.put(0, 0, g);
+        return gain;
+    }
+
+    /** The frame's vignetting gain (1 at the centre, 1 - unevenLight at the corners), made once. */
+    private Mat vignette() {
+        if (vignette == null) {
+            int w = intrinsics.width();
+            int h = intrinsics.height();
+            double r2max = Math.pow(w / 2.0, 2) + Math.pow(h / 2.0, 2);
+            float[] g = new float[w * h * 3];
+            for (int y = 0, i = 0; y < h; y++) {
+                for (int x = 0; x < w; x++) {
+                    double r2 = Math.pow(x - intrinsics.cx(), 2) + Math.pow(y - intrinsics.cy(), 2);
+                    float v = (float) (1 - settings.unevenLight() * Math.min(1, r2 / r2max));
+                    g[i++] = v;
+                    g[i++] = v;
+                    g[i++] = v;
+                }
+            }
+            vignette = new Mat(h, w, CvType.CV_32FC3);
+            vignette.put(0, 0, g);
+        }
+        return vignette;
     }
 
     /** The size of a marker cell in supersampled pixels at this pose (largest over the square). */
@@ -516,6 +584,9 @@ public final class SyntheticRenderer implements AutoCloseable {
             mapY.release();
         }
         markerImages.values().forEach(mi -> mi.image().release());
+        if (vignette != null) {
+            vignette.release();
+        }
         markerImages.clear();
     }
 }

@@ -392,4 +392,46 @@ class SyntheticRendererTest {
         }
         return n;
     }
+
+    /** Uneven light: corners of the frame darker, the light across each marker uneven; geometry untouched. */
+    @Test
+    void unevenLightDarkensCornersAndShadesMarkers() throws Exception {
+        CameraIntrinsics k = CameraIntrinsics.ideal(640, 480, 60);
+        Scenarios.Scenario sc = Scenarios.still(1.2, 1, 30);
+        try (SyntheticVideo flat = sc.video(k, RenderSettings.CLEAN.withClutter(false));
+             SyntheticVideo lit = sc.video(k, RenderSettings.CLEAN.withClutter(false).withUnevenLight(0.4))) {
+            SyntheticFrame a = flat.render(0);
+            SyntheticFrame b = lit.render(0);
+            save(b, "uneven-light.png");
+            assertThat(b.markers()).isEqualTo(a.markers());
+            Mat ga = new Mat();
+            Mat gb = new Mat();
+            Imgproc.cvtColor(a.frame().image(), ga, Imgproc.COLOR_BGR2GRAY);
+            Imgproc.cvtColor(b.frame().image(), gb, Imgproc.COLOR_BGR2GRAY);
+            // vignetting: a corner pixel loses about 40 %, the centre nothing
+            assertThat(gb.get(2, 2)[0] / ga.get(2, 2)[0]).isBetween(0.55, 0.7);
+            // across a marker's white margin the light differs by about 40 % from one side to the other
+            MarkerTruth t = b.markers().get(0);
+            double side = t.x(1) - t.x(0);
+            double[] ratios = new double[4];
+            int[][] at = {{(int) (t.x(0) - 0.12 * side), (int) ((t.y(0) + t.y(3)) / 2)},
+                {(int) (t.x(1) + 0.12 * side), (int) ((t.y(1) + t.y(2)) / 2)},
+                {(int) ((t.x(0) + t.x(1)) / 2), (int) (t.y(0) - 0.12 * side)},
+                {(int) ((t.x(3) + t.x(2)) / 2), (int) (t.y(3) + 0.12 * side)}};
+            for (int i = 0; i < 4; i++) {
+                ratios[i] = gb.get(at[i][1], at[i][0])[0] / ga.get(at[i][1], at[i][0])[0];
+            }
+            double spread = java.util.Arrays.stream(ratios).max().orElseThrow()
+                    - java.util.Arrays.stream(ratios).min().orElseThrow();
+            System.out.printf(Locale.ROOT, "uneven light: margin light ratios %s, spread %.2f%n",
+                    java.util.Arrays.toString(ratios), spread);
+            assertThat(spread).isGreaterThan(0.15);
+            // OpenCV still finds the corners where they are
+            assertThat(cornerErrors(b)).isNotEmpty().allSatisfy(e -> assertThat(Math.hypot(e[0], e[1])).isLessThan(0.5));
+            ga.release();
+            gb.release();
+            a.frame().release();
+            b.frame().release();
+        }
+    }
 }

@@ -87,6 +87,11 @@ public final class SynthVideoCommand implements Callable<Integer> {
             description = "Motion blur: shutter time in ms, centred on each frame's time (default ${DEFAULT-VALUE}: none)")
     double exposureMs;
 
+    @Option(names = "--uneven-light", defaultValue = "0", paramLabel = "S",
+            description = "Uneven illumination 0..0.5: vignetting and light varying across each marker by this share"
+                    + " (default ${DEFAULT-VALUE}: uniform)")
+    double unevenLight;
+
     @Option(names = "--no-distortion", description = "Ignore the intrinsics' lens distortion")
     boolean noDistortion;
 
@@ -142,7 +147,7 @@ public final class SynthVideoCommand implements Callable<Integer> {
         RenderSettings rs;
         try {
             rs = RenderSettings.DEFAULT.withBlur(blur).withNoise(noise).withLensDistortion(!noDistortion)
-                    .withClutter(!noClutter).withSeed(seed).withExposure(exposureMs, 7);
+                    .withClutter(!noClutter).withSeed(seed).withExposure(exposureMs, 7).withUnevenLight(unevenLight);
         } catch (IllegalArgumentException e) {
             throw new UserError(e.getMessage());
         }
