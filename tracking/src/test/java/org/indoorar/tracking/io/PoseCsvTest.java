@@ -57,6 +57,16 @@ class PoseCsvTest {
     }
 
     @Test
+    void readsWindowsLineEndsAndAByteOrderMark() throws Exception {
+        Path f = dir.resolve("crlf.csv");
+        Files.writeString(f, "\uFEFF" + PoseCsv.HEADER + "\r\n0,0,1,300000.5,5039511.25,30,1,0,0,0,4\r\n1,33,0,,,,,,,,\r\n");
+        List<TrackedPose> t = PoseCsv.read(f);
+        assertThat(t).hasSize(2);
+        assertThat(t.get(0).markers()).containsExactly(4);
+        assertThat(t.get(1).tracked()).isFalse();
+    }
+
+    @Test
     void aFailedWriteLeavesTheGoodFile() throws Exception {
         Path f = dir.resolve("poses.csv");
         PoseCsv.write(f, List.of(TrackedPose.untracked(0, 0)));

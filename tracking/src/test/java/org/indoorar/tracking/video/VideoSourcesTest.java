@@ -85,6 +85,21 @@ class VideoSourcesTest {
     }
 
     @Test
+    void intrinsicsOfTheWrongSizeForAVideoAreAClearError() {
+        Path f = writeAvi("v.avi", 2, 30);
+        try (VideoFileSource s = new VideoFileSource(f)) {
+            s.open();
+            org.indoorar.tracking.camera.CameraIntrinsics wide = org.indoorar.tracking.camera.CameraIntrinsics.ideal(1280, 720, 60);
+            assertThatThrownBy(() -> wide.forFrameSize(s.width(), s.height(), s.describe()))
+                    .isInstanceOf(IllegalArgumentException.class)
+                    .hasMessageContaining("intrinsics are for 1280x720 images but video ")
+                    .hasMessageContaining("v.avi has 320x240 frames, of another aspect ratio");
+            org.indoorar.tracking.camera.CameraIntrinsics vga = org.indoorar.tracking.camera.CameraIntrinsics.ideal(640, 480, 60);
+            assertThat(vga.forFrameSize(s.width(), s.height(), s.describe()).fx()).isEqualTo(vga.fx() / 2);
+        }
+    }
+
+    @Test
     void truncatedVideoIsAClearError() throws Exception {
         Path f = writeAvi("v.avi", 10, 30);
         byte[] all = Files.readAllBytes(f);
