@@ -90,15 +90,18 @@ public final class SceneBench {
 
         progress.accept("picking " + p.picks() + " times");
         BoundingBox bounds = (BoundingBox) root.getWorldBound();
+        t0 = System.nanoTime();
+        ClosestHit picker = new ClosestHit(root);
+        double pickerSetup = (System.nanoTime() - t0) / 1e6;
         Random rnd = new Random(p.seed());
         t0 = System.nanoTime();
-        boolean firstHit = pick(root, bounds, rnd) != null;
-        double firstPick = (System.nanoTime() - t0) / 1e6;
+        boolean firstHit = pick(picker, bounds, rnd) != null;
+        double firstPick = (System.nanoTime() - t0) / 1e6 + pickerSetup;
         double[] ms = new double[p.picks()];
         int hits = firstHit ? 1 : 0;
         for (int i = 0; i < p.picks(); i++) {
             long s = System.nanoTime();
-            String id = pick(root, bounds, rnd);
+            String id = pick(picker, bounds, rnd);
             ms[i] = (System.nanoTime() - s) / 1e6;
             if (id != null) {
                 hits++;
@@ -107,6 +110,20 @@ public final class SceneBench {
         Arrays.sort(ms);
         double median = ms.length == 0 ? Double.NaN : ms[ms.length / 2];
         double p95 = ms.length == 0 ? Double.NaN : ms[Math.min(ms.length - 1, (int) Math.ceil(ms.length * 0.95) - 1)];
+        // The same kind of rays through jME's Node.collideWith (every hit along the ray), for comparison.
+        int naive = Math.min(100, p.picks());
+        double[] nms = new double[naive];
+        Random rnd2 = new Random(p.seed());
+        for (int i = 0; i < naive; i++) {
+            Ray ray = randomRay(bounds, rnd2);
+            long s = System.nanoTime();
+            CollisionResults results = new CollisionResults();
+            root.collideWith(ray, results);
+            results.getClosestCollision();
+            nms[i] = (System.nanoTime() - s) / 1e6;
+        }
+        Arrays.sort(nms);
+        double naiveMedian = naive == 0 ? Double.NaN : nms[naive / 2];
 
         double fps = Double.NaN;
         String renderer = "not rendered";
@@ -117,20 +134,23 @@ public final class SceneBench {
             renderer = r.renderer;
         }
         return new SceneBenchResult(rooms, report.triangles(), Files.size(wrl), Files.size(glb), convert, load,
-                p.picks(), hits, firstPick, median, p95, p.width(), p.height(), fps, renderer, peakHeap(), heapAfterLoad);
+                p.picks(), hits, firstPick, median, p95, naiveMedian, p.width(), p.height(), fps, renderer, peakHeap(), heapAfterLoad);
     }
 
-    /** One random pick: a ray from eye height (1.6 m) inside the floor, horizontal, random heading. */
-    private static String pick(Spatial root, BoundingBox b, Random rnd) {
+    /** A ray from eye height (1.6 m) at a random place of the floor, random heading, up to 11 degrees down. */
+    private static Ray randomRay(BoundingBox b, Random rnd) {
         Vector3f min = b.getMin(null);
         Vector3f max = b.getMax(null);
         Vector3f origin = new Vector3f(min.x + rnd.nextFloat() * (max.x - min.x), min.y + 1.6f,
                 min.z + rnd.nextFloat() * (max.z - min.z));
         double a = rnd.nextDouble() * 2 * Math.PI;
         Vector3f dir = new Vector3f((float) Math.cos(a), -0.2f * rnd.nextFloat(), (float) Math.sin(a)).normalizeLocal();
-        CollisionResults results = new CollisionResults();
-        root.collideWith(new Ray(origin, dir), results);
-        CollisionResult c = results.getClosestCollision();
+        return new Ray(origin, dir);
+    }
+
+    /** One random pick: the closest hit's element id, or null. */
+    private static String pick(ClosestHit picker, BoundingBox b, Random rnd) {
+        CollisionResult c = picker.pick(randomRay(b, rnd));
         return c == null ? null : ModelLoader.elementIdOf(c.getGeometry());
     }
 

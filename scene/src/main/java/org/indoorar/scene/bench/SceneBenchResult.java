@@ -11,9 +11,10 @@ package org.indoorar.scene.bench;
  * @param loadSeconds    loading the .glb with jME's glTF loader
  * @param picks          random picks timed
  * @param pickHits       picks that hit an element
- * @param firstPickMs    the first pick (builds jME's collision trees)
+ * @param firstPickMs    the first pick with the picker's set-up (jME builds collision trees lazily)
  * @param pickMedianMs   median of the timed picks
  * @param pickP95Ms      95th percentile of the timed picks
+ * @param nodeCollideMedianMs median of up to 100 of the same rays through jME's {@code Node.collideWith}
  * @param renderWidth    offscreen width, pixels
  * @param renderHeight   offscreen height, pixels
  * @param framesPerSecond offscreen frames per second, or NaN when not rendered
@@ -23,7 +24,7 @@ package org.indoorar.scene.bench;
  */
 public record SceneBenchResult(int rooms, long triangles, long vrmlBytes, long glbBytes, double convertSeconds,
                                double loadSeconds, int picks, int pickHits, double firstPickMs, double pickMedianMs,
-                               double pickP95Ms, int renderWidth, int renderHeight, double framesPerSecond,
+                               double pickP95Ms, double nodeCollideMedianMs, int renderWidth, int renderHeight, double framesPerSecond,
                                String renderer, long heapPeakBytes, long heapAfterLoadBytes) {
 
     /** Triangles converted per second. */

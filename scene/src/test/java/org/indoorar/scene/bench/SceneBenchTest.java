@@ -41,4 +41,39 @@ class SceneBenchTest {
         int c = img.getRGB(320, 180) & 0xffffff;
         assertThat(c).as("centre pixel %06x, background %06x", c, background).isNotEqualTo(background);
     }
+
+    @Test
+    void closestHitAgreesWithJmeOnRandomRays() throws Exception {
+        Path wrl = dir.resolve("f.wrl");
+        Path glb = dir.resolve("f.glb");
+        FloorGenerator.write(wrl, 30);
+        org.indoorar.scene.vrml.VrmlToGltf.convert(wrl, glb, org.indoorar.scene.vrml.ConvertOptions.defaults());
+        com.jme3.scene.Spatial root = new org.indoorar.scene.model.ModelLoader(
+                new com.jme3.asset.DesktopAssetManager(true)).load(glb).root();
+        root.updateGeometricState();
+        ClosestHit picker = new ClosestHit(root);
+        com.jme3.bounding.BoundingBox b = (com.jme3.bounding.BoundingBox) root.getWorldBound();
+        java.util.Random rnd = new java.util.Random(3);
+        int hits = 0;
+        for (int i = 0; i < 300; i++) {
+            com.jme3.math.Vector3f o = b.getMin(null).add(rnd.nextFloat() * 2 * b.getXExtent(), 0.2f + rnd.nextFloat() * 3,
+                    rnd.nextFloat() * 2 * b.getZExtent());
+            com.jme3.math.Vector3f d = new com.jme3.math.Vector3f(rnd.nextFloat() - 0.5f, rnd.nextFloat() - 0.5f,
+                    rnd.nextFloat() - 0.5f).normalizeLocal();
+            com.jme3.math.Ray ray = new com.jme3.math.Ray(o, d);
+            com.jme3.collision.CollisionResults all = new com.jme3.collision.CollisionResults();
+            root.collideWith(ray, all);
+            com.jme3.collision.CollisionResult expected = all.size() == 0 ? null : all.getClosestCollision();
+            com.jme3.collision.CollisionResult got = picker.pick(ray);
+            if (expected == null) {
+                assertThat(got).isNull();
+            } else {
+                hits++;
+                assertThat(got).isNotNull();
+                assertThat(got.getDistance()).isEqualTo(expected.getDistance());
+                assertThat(got.getGeometry()).isSameAs(expected.getGeometry());
+            }
+        }
+        assertThat(hits).isGreaterThan(200);
+    }
 }

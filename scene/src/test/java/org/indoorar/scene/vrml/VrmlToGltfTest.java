@@ -227,4 +227,70 @@ class VrmlToGltfTest {
         assertThat(r.warnings()).extracting(VrmlWarning::message)
                 .anySatisfy(m -> assertThat(m).contains("cycle cycle_a.wrl -> cycle_b.wrl -> cycle_a.wrl"));
     }
+
+    @Test
+    void perFaceColoursClockwiseFacesTexturesAndLights() throws Exception {
+        Path png = dir.resolve("tex.png");
+        java.awt.image.BufferedImage img = new java.awt.image.BufferedImage(2, 2, java.awt.image.BufferedImage.TYPE_INT_RGB);
+        img.setRGB(0, 0, 0xff0000);
+        javax.imageio.ImageIO.write(img, "png", png.toFile());
+        Path in = dir.resolve("c.wrl");
+        Files.writeString(in, """
+                #VRML V2.0 utf8
+                DEF Tiles Shape { geometry IndexedFaceSet {
+                  coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0, 2 0 0, 2 1 0 ] }
+                  coordIndex [ 0 3 2 1 -1 1 2 5 4 -1 ] ccw FALSE
+                  colorPerVertex FALSE color Color { color [ 1 0 0, 0 0 1 ] } colorIndex [ 1 0 ] } }
+                DEF Poster Shape { appearance Appearance { texture ImageTexture { url "tex.png" }
+                    textureTransform TextureTransform { scale 2 2 } }
+                  geometry IndexedFaceSet { coord Coordinate { point [ 0 0 1, 1 0 1, 1 1 1 ] } coordIndex [ 0 1 2 ]
+                    texCoord TextureCoordinate { point [ 0 0, 1 0, 1 1 ] } } }
+                DEF Lamp PointLight { location 1 2 3 intensity 0.5 }
+                DEF Spot SpotLight { location 0 3 0 direction 0 -1 0 cutOffAngle 0.5 beamWidth 0.3 }
+                """);
+        Path out = dir.resolve("c.glb");
+        ConversionReport r = VrmlToGltf.convert(in, out, ConvertOptions.defaults());
+        assertThat(r.triangles()).isEqualTo(5);
+        Spatial root = load(out);
+        Mesh tiles = geometries(find(root, "Tiles")).get(0).getMesh();
+        FloatBuffer nb = (FloatBuffer) tiles.getBuffer(VertexBuffer.Type.Normal).getData();
+        FloatBuffer cb = (FloatBuffer) tiles.getBuffer(VertexBuffer.Type.Color).getData();
+        FloatBuffer pb = (FloatBuffer) tiles.getBuffer(VertexBuffer.Type.Position).getData();
+        for (int v = 0; v < tiles.getVertexCount(); v++) {
+            // clockwise order seen from +z with ccw FALSE: the front faces +z
+            assertThat(nb.get(v * 3 + 2)).isCloseTo(1f, within(1e-6f));
+            float x = pb.get(v * 3);
+            if (x < 1f) {
+                assertThat(cb.get(v * 4 + 2)).as("first face is blue (colorIndex 1)").isEqualTo(1f);
+            } else if (x > 1f) {
+                assertThat(cb.get(v * 4)).as("second face is red").isEqualTo(1f);
+            }
+        }
+        Vector3f a = new Vector3f();
+        Vector3f b = new Vector3f();
+        Vector3f c = new Vector3f();
+        tiles.getTriangle(0, a, b, c);
+        assertThat(b.subtract(a).cross(c.subtract(a)).z).as("wound counter-clockwise toward +z").isPositive();
+
+        Geometry poster = geometries(find(root, "Poster")).get(0);
+        assertThat(poster.getMaterial().getParam("BaseColorMap")).isNotNull();
+        FloatBuffer tb = (FloatBuffer) poster.getMesh().getBuffer(VertexBuffer.Type.TexCoord).getData();
+        // VRML (1, 1) scaled by 2 is (2, 2); glTF's v is flipped: 1 - 2 = -1 (jME flips it back to 2)
+        float maxU = 0;
+        for (int v = 0; v < 3; v++) {
+            maxU = Math.max(maxU, tb.get(v * 2));
+        }
+        assertThat(maxU).isCloseTo(2f, within(1e-6f));
+
+        GlbFile info = GlbFile.read(out);
+        @SuppressWarnings("unchecked")
+        java.util.Map<String, Object> ext = (java.util.Map<String, Object>) info.json().get("extensions");
+        assertThat(ext.toString()).contains("point").contains("spot").contains("outerConeAngle=0.5");
+        List<com.jme3.light.Light> lights = new ArrayList<>();
+        root.depthFirstTraversal(s -> s.getLocalLightList().forEach(lights::add));
+        assertThat(lights).extracting(com.jme3.light.Light::getType)
+                .containsExactlyInAnyOrder(com.jme3.light.Light.Type.Point, com.jme3.light.Light.Type.Spot);
+        root.updateGeometricState();
+        assertThat(find(root, "Lamp").getWorldTranslation()).isEqualTo(new Vector3f(1, 2, 3));
+    }
 }

@@ -84,4 +84,19 @@ class Xj3dSuiteTest {
                 ConvertOptions.defaults());
         assertThat(nested.triangles()).isEqualTo(3 * 5 * 12);
     }
+
+    @Test
+    void texturesAreEmbeddedAndGifBecomesPng() throws IOException, VrmlException {
+        Path root = suite();
+        for (String f : new String[] {"Appearance/Texture-gif.wrl", "Appearance/Texture-png.wrl"}) {
+            Path out = dir.resolve(Path.of(f).getFileName() + ".glb");
+            VrmlToGltf.convert(root.resolve(f), out, ConvertOptions.defaults());
+            Object images = GlbFile.read(out).json().get("images");
+            assertThat(images).as(f).asString().contains("image/png");
+        }
+        ConversionReport missing = VrmlToGltf.convert(root.resolve("Appearance/missing-texture.wrl"),
+                dir.resolve("missing.glb"), ConvertOptions.defaults());
+        assertThat(missing.warnings()).extracting(VrmlWarning::message)
+                .anySatisfy(m -> assertThat(m).contains("drawn untextured"));
+    }
 }

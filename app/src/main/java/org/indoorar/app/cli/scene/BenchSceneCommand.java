@@ -108,8 +108,10 @@ public final class BenchSceneCommand implements Callable<Integer> {
                 r.trianglesPerSecond()));
         sb.append(String.format(Locale.ROOT, "load:      %7.2f s  (jME glTF loader; goal <= 3 s)%n", r.loadSeconds()));
         sb.append(String.format(Locale.ROOT, "pick:      median %.3f ms, 95th percentile %.3f ms, first %.1f ms "
-                + "(builds collision trees); %d of %d hit an element (goal median <= 2 ms)%n", r.pickMedianMs(),
-                r.pickP95Ms(), r.firstPickMs(), r.pickHits(), r.picks()));
+                + "(set-up; collision trees built lazily); %d of %d hit an element (goal median <= 2 ms)%n",
+                r.pickMedianMs(), r.pickP95Ms(), r.firstPickMs(), r.pickHits(), r.picks()));
+        sb.append(String.format(Locale.ROOT, "           jME Node.collideWith on the same rays (every hit): median %.3f ms%n",
+                r.nodeCollideMedianMs()));
         if (Double.isNaN(r.framesPerSecond())) {
             sb.append("render:    skipped (").append(r.renderer()).append(")\n");
         } else {
@@ -138,8 +140,10 @@ public final class BenchSceneCommand implements Callable<Integer> {
                 note.isBlank() ? "" : " " + note));
         sb.append("```\n").append(text).append("```\n\n");
         sb.append("Picks are rays from eye height (1.6 m) at random places of the floor in random horizontal "
-                + "directions (up to 11 degrees down); the closest hit's element id is looked up. The render is "
-                + "Mesa's llvmpipe under Xvfb, a software renderer.\n");
+                + "directions (up to 11 degrees down); the closest hit's element id is looked up. Picking tests the "
+                + "geometries' world boxes, then intersects geometries in order of entry distance and stops past "
+                + "the best hit (`ClosestHit`). The render is Mesa's llvmpipe under Xvfb, a software renderer; "
+                + "the floor is 14,000 geometries.\n");
         return sb.toString();
     }
 
