@@ -62,10 +62,12 @@ public final class Scenarios {
         Vec3 up = Vec3.UNIT_Z;
         double y = ORIGIN.y() + HALF_WIDTH;
         double z = ORIGIN.z() + 1.5;
-        double mid = ORIGIN.x() + 10.6;
-        MarkerEntry a = new MarkerEntry(3, "corridor-A", "Corridor A", 200, new Vec3(mid - spacing / 2, y, z), normal, up,
+        // offsets rounded to the micrometre first, so the library file shows round world coordinates
+        double xa = ORIGIN.x() + Math.round((10.6 - spacing / 2) * 1e6) / 1e6;
+        double xb = ORIGIN.x() + Math.round((10.6 + spacing / 2) * 1e6) / 1e6;
+        MarkerEntry a = new MarkerEntry(3, "corridor-A", "Corridor A", 200, new Vec3(xa, y, z), normal, up,
                 Vec3.UNIT_X, null, null, null, null);
-        MarkerEntry b = new MarkerEntry(7, "corridor-B", "Corridor B", 200, new Vec3(mid + spacing / 2, y, z), normal, up,
+        MarkerEntry b = new MarkerEntry(7, "corridor-B", "Corridor B", 200, new Vec3(xb, y, z), normal, up,
                 Vec3.UNIT_X, null, null, null, null);
         return new MarkerLibrary(MarkerLibrary.DEFAULT_CRS, ArucoDictionary.DICT_4X4_50, List.of(a, b));
     }
