@@ -52,6 +52,26 @@ public final class OffscreenRenderer implements AutoCloseable {
 
     /** {@link #start(int, int)} with a frame rate cap (frames a second, &lt;= 0 for none). */
     public static OffscreenRenderer start(int width, int height, int frameRate) throws GlUnavailableException {
+        // LWJGL 3's GLFW window creation was seen to fail now and then when a new application
+        // starts right after another one in the same JVM stopped: try a few times.
+        GlUnavailableException last = null;
+        for (int attempt = 0; attempt < 3; attempt++) {
+            try {
+                return startOnce(width, height, frameRate);
+            } catch (GlUnavailableException e) {
+                last = e;
+                try {
+                    Thread.sleep(500L * (attempt + 1));
+                } catch (InterruptedException ie) {
+                    Thread.currentThread().interrupt();
+                    throw e;
+                }
+            }
+        }
+        throw last;
+    }
+
+    private static OffscreenRenderer startOnce(int width, int height, int frameRate) throws GlUnavailableException {
         App app = new App();
         AppSettings s = new AppSettings(true);
         s.setResolution(width, height);
