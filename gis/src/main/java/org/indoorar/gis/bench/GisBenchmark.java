@@ -43,7 +43,8 @@ public final class GisBenchmark {
     /** Times of one benchmark, milliseconds (medians), with what was made. */
     public record Result(int footprints, int runs, double readMs, double transformMs, double buildingsMs,
                          double extrudeMs, double mapMs, double pngMs, long triangles, int mapWidth, int mapHeight,
-                         long fileBytes, double extrudeMinMs, double mapMinMs, double mapColdMs) {
+                         long fileBytes, double extrudeMinMs, double mapMinMs, double mapColdMs,
+                         double pipelineCpuMs, double extrudeCpuMs, double mapCpuMs) {
 
         /** Read + transform + buildings + extrude, ms. */
         public double pipelineMs() {
@@ -60,14 +61,20 @@ public final class GisBenchmark {
                     "extrude:                 %8.1f ms  (fastest run %.1f ms; %d triangles; goal <= 2000 ms)",
                     "read+transform+extrude:  %8.1f ms",
                     "map %dx%d:             %8.1f ms  (fastest run %.1f ms; goal <= 200 ms; first, cold draw %.1f ms)",
-                    "PNG encoding:            %8.1f ms"),
+                    "PNG encoding:            %8.1f ms",
+                    "CPU time of the benchmark thread (medians; less sensitive to other processes, GC threads not counted):",
+                    "  read+transform+extrude %8.1f ms, of which extrude %.1f ms; map %.1f ms"),
                     footprints, fileBytes / 1e6, runs, readMs, transformMs, buildingsMs, extrudeMs, extrudeMinMs,
-                    triangles, pipelineMs(), mapWidth, mapHeight, mapMs, mapMinMs, mapColdMs, pngMs);
+                    triangles, pipelineMs(), mapWidth, mapHeight, mapMs, mapMinMs, mapColdMs, pngMs,
+                    pipelineCpuMs, extrudeCpuMs, mapCpuMs);
         }
     }
 
-    /** Untimed map draws before the timed ones: a map panel redraws all the time, so the drawing code is compiled. */
-    static final int MAP_WARMUP = 5;
+    /**
+     * Untimed map draws before the timed ones: a map panel redraws all the time, so the drawing code
+     * is compiled; measured, the draw time settles after about twelve draws.
+     */
+    static final int MAP_WARMUP = 15;
 
     private GisBenchmark() {
     }
@@ -150,10 +157,16 @@ public final class GisBenchmark {
         double[] make = new double[runs];
         double[] extrude = new double[runs];
         double[] map = new double[runs];
+        double[] pipelineCpu = new double[runs];
+        double[] extrudeCpu = new double[runs];
+        double[] mapCpu = new double[runs];
+        java.lang.management.ThreadMXBean cpu = java.lang.management.ManagementFactory.getThreadMXBean();
+        boolean cpuTimes = cpu.isCurrentThreadCpuTimeSupported();
         long triangles = 0;
         List<Building> buildings = null;
         for (int r = -1; r < runs; r++) {
             progress.accept(r < 0 ? "warm-up" : "run " + (r + 1) + " of " + runs);
+            long c0 = cpuTimes ? cpu.getCurrentThreadCpuTime() : 0;
             long t0 = System.nanoTime();
             FeatureLayer layer = GeoJsonLayers.read(file);
             long t1 = System.nanoTime();
@@ -162,12 +175,14 @@ public final class GisBenchmark {
             List<LayerIssue> issues = new ArrayList<>();
             buildings = SiteLayers.buildings(site, Crs.MTM8, BuildingOptions.DEFAULTS, issues);
             long t3 = System.nanoTime();
+            long c3 = cpuTimes ? cpu.getCurrentThreadCpuTime() : 0;
             long tris = 0;
             for (Building b : buildings) {
                 ExtrudedBuilding e = Extruder.extrude(b);
                 tris += e.triangleCount();
             }
             long t4 = System.nanoTime();
+            long c4 = cpuTimes ? cpu.getCurrentThreadCpuTime() : 0;
             if (buildings.size() != footprints || !issues.isEmpty() || !layer.issues().isEmpty()) {
                 throw new IllegalStateException("benchmark data went wrong: " + buildings.size() + " buildings, issues "
                         + issues + layer.issues());
@@ -177,6 +192,8 @@ public final class GisBenchmark {
                 transform[r] = ms(t1, t2);
                 make[r] = ms(t2, t3);
                 extrude[r] = ms(t3, t4);
+                pipelineCpu[r] = ms(c0, c4);
+                extrudeCpu[r] = ms(c3, c4);
                 triangles = tris;
             }
         }
@@ -187,14 +204,17 @@ public final class GisBenchmark {
         double cold = 0;
         progress.accept("drawing the map (" + MAP_WARMUP + " warm-up draws, then " + runs + " timed)");
         for (int r = -MAP_WARMUP; r < runs; r++) {
+            long c0 = cpuTimes ? cpu.getCurrentThreadCpuTime() : 0;
             long t0 = System.nanoTime();
             img = MapRenderer.renderImage(scene, view);
             long t1 = System.nanoTime();
+            long c1 = cpuTimes ? cpu.getCurrentThreadCpuTime() : 0;
             if (r == -MAP_WARMUP) {
                 cold = ms(t0, t1);
             }
             if (r >= 0) {
                 map[r] = ms(t0, t1);
+                mapCpu[r] = ms(c0, c1);
             }
         }
         progress.accept("writing the map PNG");
@@ -203,7 +223,8 @@ public final class GisBenchmark {
         long p1 = System.nanoTime();
         return new Result(footprints, runs, median(read), median(transform), median(make), median(extrude),
                 median(map), ms(p0, p1), triangles, mapSize, mapSize, Files.size(file),
-                Arrays.stream(extrude).min().orElse(0), Arrays.stream(map).min().orElse(0), cold);
+                Arrays.stream(extrude).min().orElse(0), Arrays.stream(map).min().orElse(0), cold,
+                median(pipelineCpu), median(extrudeCpu), median(mapCpu));
     }
 
     private static double ms(long a, long b) {

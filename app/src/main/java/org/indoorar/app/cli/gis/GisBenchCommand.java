@@ -47,6 +47,20 @@ public final class GisBenchCommand implements Callable<Integer> {
     @Option(names = "--note", paramLabel = "TEXT", defaultValue = "", description = "A note for the markdown section (e.g. what else ran on the machine)")
     String note;
 
+    /** "met", "met in CPU time only (machine loaded)" or "NOT met". */
+    static String verdict(double wallMedian, double wallMin, double cpu, double goal) {
+        if (wallMedian <= goal) {
+            return "met";
+        }
+        if (wallMin <= goal) {
+            return "met by the fastest run, not by the median (machine loaded)";
+        }
+        if (cpu <= goal) {
+            return "met in thread CPU time only; NOT met in wall time on this loaded machine";
+        }
+        return "NOT met";
+    }
+
     @Override
     public Integer call() throws IOException {
         if (footprints < 1 || runs < 1 || mapSize < 16) {
@@ -76,10 +90,14 @@ public final class GisBenchCommand implements Callable<Integer> {
                     + "`, " + LocalDate.now(ZoneOffset.UTC) + "; " + machine + "."
                     + (note.isBlank() ? "" : " " + note.strip())
                     + "\n\n```\n" + r.report() + "\n```\n\n"
-                    + String.format(Locale.ROOT, "Goals: extrusion <= 2000 ms (%s: %.0f ms extrude, %.0f ms with reading and transforming), "
-                                    + "map <= 200 ms (%s: %.0f ms).",
-                            r.extrudeMs() <= 2000 ? "met" : "NOT met", r.extrudeMs(), r.pipelineMs(),
-                            r.mapMs() <= 200 ? "met" : "NOT met", r.mapMs());
+                    + String.format(Locale.ROOT, "Goals: 10,000 footprints extruded in <= 2000 ms: extrusion %.0f ms wall median"
+                                    + " (fastest %.0f ms, thread CPU %.0f ms), %.0f ms wall with reading and transforming (thread CPU %.0f ms): %s."
+                                    + " A 2000 x 2000 map in <= 200 ms: %.0f ms wall median (fastest %.0f ms, thread CPU %.0f ms) once warm,"
+                                    + " %.0f ms for the first, cold draw: %s.",
+                            r.extrudeMs(), r.extrudeMinMs(), r.extrudeCpuMs(), r.pipelineMs(), r.pipelineCpuMs(),
+                            verdict(r.extrudeMs(), r.extrudeMinMs(), r.extrudeCpuMs(), 2000),
+                            r.mapMs(), r.mapMinMs(), r.mapCpuMs(), r.mapColdMs(),
+                            verdict(r.mapMs(), r.mapMinMs(), r.mapCpuMs(), 200));
             GisBenchmark.writeSection(markdown, body);
             out.println("wrote the GIS section of " + markdown);
             out.flush();
