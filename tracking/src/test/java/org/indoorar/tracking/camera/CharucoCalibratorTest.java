@@ -77,4 +77,83 @@ class CharucoCalibratorTest {
             assertThatThrownBy(() -> c.addView(other, "small.png")).hasMessageContaining("small.png is 320x240");
         }
     }
+
+    /**
+     * Calibration against a known camera: views of OpenCV's own ChArUco board image, projected by
+     * exact homographies of a pinhole camera (fx 600, fy 602, cx 321.5, cy 238.7), supersampled 3x.
+     * The calibration must give that camera back.
+     */
+    @Test
+    void recoversAKnownCameraFromSyntheticViews() {
+        CharucoBoardSpec spec = CharucoBoardSpec.parse("5x7:0.04:0.02:DICT_6X6_250");
+        double fx = 600;
+        double fy = 602;
+        double cx = 321.5;
+        double cy = 238.7;
+        int ss = 3;
+        double ppm = 2500; // board image pixels per metre
+        Mat board = new Mat();
+        new org.opencv.objdetect.CharucoBoard(new org.opencv.core.Size(5, 7), 0.04f, 0.02f,
+                org.opencv.objdetect.Objdetect.getPredefinedDictionary(org.opencv.objdetect.Objdetect.DICT_6X6_250))
+                .generateImage(new org.opencv.core.Size(0.2 * ppm, 0.28 * ppm), board, 0, 1);
+        // tilt about x and y (degrees), distance (m), offset of the board centre from the optical axis (m):
+        // views that tilt the board and reach into the image's corners, as a calibration should
+        double[][] views = {{0, 0, 0.55, 0, 0}, {25, 0, 0.6, 0.1, 0.07}, {-25, 5, 0.6, -0.1, 0.07},
+            {0, 25, 0.65, 0.1, -0.07}, {0, -25, 0.6, -0.1, -0.07}, {20, 20, 0.7, 0.13, 0}, {-20, -15, 0.5, -0.06, 0.04},
+            {15, -20, 0.65, 0, 0.1}, {-10, 25, 0.7, 0, -0.1}, {30, -10, 0.75, -0.14, 0.02}, {-30, 10, 0.75, 0.14, -0.02},
+            {10, 30, 0.6, 0.05, 0.05}};
+        try (CharucoCalibrator c = new CharucoCalibrator(spec)) {
+            int n = 0;
+            for (double[] v : views) {
+                org.joml.Matrix3d r = new org.joml.Matrix3d().rotationXYZ(Math.toRadians(v[0]), Math.toRadians(v[1]),
+                        Math.toRadians(3 * n));
+                // board centre on the optical axis at distance v[2]; board point (X, Y) metres from its top-left
+                org.joml.Vector3d centre = new org.joml.Vector3d(0.1, 0.14, 0);
+                org.joml.Vector3d t = new org.joml.Vector3d(v[3], v[4], v[2])
+                        .sub(r.transform(new org.joml.Vector3d(centre)));
+                // image (supersampled) from board pixels: K_ss [r1 r2 t] S
+                double[][] k = {{fx * ss, 0, (cx + 0.5) * ss - 0.5}, {0, fy * ss, (cy + 0.5) * ss - 0.5}, {0, 0, 1}};
+                double[][] rt = {{r.m00(), r.m10(), t.x}, {r.m01(), r.m11(), t.y}, {r.m02(), r.m12(), t.z}};
+                double[][] sm = {{1 / ppm, 0, 0.5 / ppm}, {0, 1 / ppm, 0.5 / ppm}, {0, 0, 1}};
+                double[][] h = mul(mul(k, rt), sm);
+                Mat hm = new Mat(3, 3, org.opencv.core.CvType.CV_64F);
+                hm.put(0, 0, h[0][0], h[0][1], h[0][2], h[1][0], h[1][1], h[1][2], h[2][0], h[2][1], h[2][2]);
+                Mat big = new Mat();
+                org.opencv.imgproc.Imgproc.warpPerspective(board, big, hm, new org.opencv.core.Size(640 * ss, 480 * ss),
+                        org.opencv.imgproc.Imgproc.INTER_LINEAR, org.opencv.core.Core.BORDER_CONSTANT,
+                        new org.opencv.core.Scalar(128));
+                Mat img = new Mat();
+                org.opencv.imgproc.Imgproc.resize(big, img, new org.opencv.core.Size(640, 480), 0, 0,
+                        org.opencv.imgproc.Imgproc.INTER_AREA);
+                CharucoCalibrator.View view = c.addView(img, "view " + n);
+                assertThat(view.used()).as(view.toString()).isTrue();
+                hm.release();
+                big.release();
+                img.release();
+                n++;
+            }
+            CharucoCalibrator.Result res = c.calibrate();
+            CameraIntrinsics k = res.intrinsics();
+            System.out.printf(Locale.ROOT, "synthetic views: rms %.4f px; fx %.2f fy %.2f cx %.2f cy %.2f dist %s%n",
+                    res.rmsPx(), k.fx(), k.fy(), k.cx(), k.cy(), java.util.Arrays.toString(k.distortion()));
+            assertThat(res.rmsPx()).isLessThan(0.2);
+            assertThat(Math.abs(k.fx() / fx - 1)).isLessThan(0.005);
+            assertThat(Math.abs(k.fy() / fy - 1)).isLessThan(0.005);
+            assertThat(Math.abs(k.cx() - cx)).isLessThan(2.0);
+            assertThat(Math.abs(k.cy() - cy)).isLessThan(2.0);
+        }
+        board.release();
+    }
+
+    private static double[][] mul(double[][] a, double[][] b) {
+        double[][] o = new double[3][3];
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                for (int q = 0; q < 3; q++) {
+                    o[i][j] += a[i][q] * b[q][j];
+                }
+            }
+        }
+        return o;
+    }
 }
