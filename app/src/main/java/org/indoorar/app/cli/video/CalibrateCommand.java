@@ -31,10 +31,12 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar calibrate}: camera intrinsics from views of a ChArUco board. */
 @Command(name = "calibrate", mixinStandardHelpOptions = true,
-        description = {"Calibrate a camera from views of a ChArUco board (photos in a folder, or a live camera)",
-                "and write its intrinsics as an OpenCV FileStorage file (.yml or .xml).",
-                "Prints the board corners found in each view and the RMS reprojection error.",
-                "Example: indoorar calibrate --charuco 5x7:0.04:0.02:DICT_6X6_250 --images calib/ --out camera.yml"})
+        description = {"Calibrate a camera from views of a ChArUco board (photos in a folder,",
+                "or a live camera) and write its intrinsics as an OpenCV FileStorage file",
+                "(.yml or .xml). Prints the board corners found in each view and the RMS",
+                "reprojection error. Example:",
+                "  indoorar calibrate --charuco 5x7:0.04:0.02:DICT_6X6_250 \\",
+                "      --images calib/ --out camera.yml"})
 public final class CalibrateCommand implements Callable<Integer> {
 
     @Spec

@@ -28,13 +28,16 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar synth-video}: a synthetic recording with its exact ground truth. */
 @Command(name = "synth-video", mixinStandardHelpOptions = true,
-        description = {"Render a synthetic recording: the markers of a library at their exact poses over textured,",
-                "cluttered walls, with blur, noise and optional lens distortion, written as an MJPEG AVI,",
-                "plus the exact camera pose of every frame as a pose CSV (the format 'indoorar track' writes).",
-                "Either a named scenario (which brings its own two-marker library; --library-out saves it) or",
-                "a library and a trajectory (a pose CSV of camera poses).",
-                "Scenarios: corridor[:SECONDS] (a walk toward two markers 1.2 m apart, 6 m to 1.5 m),",
-                "still:D[:FRAMES] (a tripod at D metres), sweep[:FRAMES_PER_VIEW] (1 to 6 m, 0 to 55 degrees)."})
+        description = {"Render a synthetic recording: the markers of a library at their exact",
+                "poses over textured, cluttered walls, with blur, noise and optional lens",
+                "distortion, written as an MJPEG AVI, plus the exact camera pose of every",
+                "frame as a pose CSV (the format 'indoorar track' writes).",
+                "Either a named scenario (it brings its own two-marker library;",
+                "--library-out saves it) or a library and a trajectory (a pose CSV).",
+                "Scenarios: corridor[:SECONDS]  a walk toward two markers 1.2 m apart",
+                "                               (6 m to 1.75 m, seen obliquely)",
+                "           still:D[:FRAMES]    a tripod at D metres",
+                "           sweep[:PER_VIEW]    1 to 6 m, 0 to 55 degrees off the normal"})
 public final class SynthVideoCommand implements Callable<Integer> {
 
     @Spec
