@@ -35,7 +35,7 @@ import org.locationtech.jts.geom.Geometry;
  * {@code indoorar bench gis}: generates N footprints (star-shaped polygons of 6 to 24 vertices on a
  * 60 m grid around Montreal, one in ten with a courtyard), writes them as WGS 84 GeoJSON, then
  * times reading, transforming to MTM 8, making buildings, extruding, and drawing a 2000 x 2000
- * map of them. Each step runs {@code runs} times after one warm-up (the map after
+ * map of them (into one reused image, as a panel redraws its back buffer). Each step runs {@code runs} times after one warm-up (the map after
  * {@value #MAP_WARMUP}); medians and fastest runs are reported, and the map's first, cold draw.
  */
 public final class GisBenchmark {
@@ -206,7 +206,7 @@ public final class GisBenchmark {
         for (int r = -MAP_WARMUP; r < runs; r++) {
             long c0 = cpuTimes ? cpu.getCurrentThreadCpuTime() : 0;
             long t0 = System.nanoTime();
-            img = MapRenderer.renderImage(scene, view);
+            img = MapRenderer.renderImage(scene, view, img); // into the same image, as a panel's back buffer
             long t1 = System.nanoTime();
             long c1 = cpuTimes ? cpu.getCurrentThreadCpuTime() : 0;
             if (r == -MAP_WARMUP) {

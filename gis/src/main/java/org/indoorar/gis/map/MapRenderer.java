@@ -78,7 +78,16 @@ public final class MapRenderer {
 
     /** The scene drawn into a new RGB image of the view's size. */
     public static BufferedImage renderImage(MapScene scene, MapView view) {
-        BufferedImage img = new BufferedImage(view.width(), view.height(), BufferedImage.TYPE_INT_RGB);
+        return renderImage(scene, view, null);
+    }
+
+    /**
+     * The scene drawn into {@code reuse} when it has the view's size (a panel's back buffer: a new
+     * 2000 x 2000 image costs tens of milliseconds to allocate and clear), else into a new RGB image.
+     */
+    public static BufferedImage renderImage(MapScene scene, MapView view, BufferedImage reuse) {
+        BufferedImage img = reuse != null && reuse.getWidth() == view.width() && reuse.getHeight() == view.height()
+                ? reuse : new BufferedImage(view.width(), view.height(), BufferedImage.TYPE_INT_RGB);
         Graphics2D g = img.createGraphics();
         try {
             render(g, scene, view);
