@@ -1,9 +1,13 @@
 package org.indoorar.scene.model;
 
 import com.jme3.asset.AssetManager;
-import com.jme3.asset.plugins.FileLocator;
+import com.jme3.asset.AssetInfo;
 import com.jme3.scene.Spatial;
+import com.jme3.scene.plugins.gltf.GlbLoader;
 import com.jme3.scene.plugins.gltf.GltfModelKey;
+import java.io.BufferedInputStream;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -41,16 +45,23 @@ public final class ModelLoader {
             throw new IOException(glb + ": no such file");
         }
         GlbFile info = GlbFile.read(glb);
-        Path dir = glb.toAbsolutePath().getParent();
-        String locator = dir.toString();
-        assets.registerLocator(locator, FileLocator.class);
         Spatial root;
         try {
-            root = assets.loadModel(new GltfModelKey(glb.getFileName().toString()));
+            // Straight through jME's GLB loader: the asset cache would clone the whole model once more.
+            GltfModelKey key = new GltfModelKey(glb.getFileName().toString());
+            AssetInfo asset = new AssetInfo(assets, key) {
+                @Override
+                public InputStream openStream() {
+                    try {
+                        return new BufferedInputStream(Files.newInputStream(glb), 1 << 16);
+                    } catch (IOException e) {
+                        throw new UncheckedIOException(e);
+                    }
+                }
+            };
+            root = (Spatial) new GlbLoader().load(asset);
         } catch (RuntimeException e) {
             throw new IOException(glb + ": jME could not load it: " + e.getMessage(), e);
-        } finally {
-            assets.unregisterLocator(locator, FileLocator.class);
         }
         Set<String> ids = new LinkedHashSet<>(info.namedNodes());
         root.depthFirstTraversal(s -> {

@@ -71,7 +71,13 @@ class SceneBenchTest {
                 hits++;
                 assertThat(got).isNotNull();
                 assertThat(got.getDistance()).isEqualTo(expected.getDistance());
-                assertThat(got.getGeometry()).isSameAs(expected.getGeometry());
+                if (got.getGeometry() != expected.getGeometry()) { // a tie: touching walls hit at one distance
+                    boolean tie = false;
+                    for (com.jme3.collision.CollisionResult c : all) {
+                        tie |= c.getGeometry() == got.getGeometry() && c.getDistance() == got.getDistance();
+                    }
+                    assertThat(tie).as("ray %d: %s vs %s", i, got.getGeometry(), expected.getGeometry()).isTrue();
+                }
             }
         }
         assertThat(hits).isGreaterThan(200);
