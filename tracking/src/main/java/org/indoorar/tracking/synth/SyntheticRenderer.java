@@ -568,12 +568,9 @@ public final class SyntheticRenderer implements AutoCloseable {
         Core.setRNGSeed((int) (seed ^ (seed >>> 32)));
         Mat nm = new Mat(img.rows(), img.cols(), CvType.CV_16SC(img.channels()));
         Core.randn(nm, 0, sigma);
-        Mat wide = new Mat();
-        img.convertTo(wide, CvType.CV_16SC(img.channels()));
-        Core.add(wide, nm, wide);
-        wide.convertTo(img, CvType.CV_8UC(img.channels()));
+        // 8-bit plus signed 16-bit, saturated straight back to 8 bits
+        Core.add(img, nm, img, new Mat(), CvType.CV_8U);
         nm.release();
-        wide.release();
     }
 
     @Override
