@@ -274,7 +274,7 @@ public final class GeoJsonLayers {
         if (crs == null || crs.isNull()) {
             return Crs.WGS84;
         }
-        String name = crs.path("properties").path("name").asText(null);
+        String name = crs.path("properties").path("name").textValue();
         if (!"name".equals(crs.path("type").asText()) || name == null) {
             throw bad(source, loc, "unsupported 'crs' member " + crs
                     + " (only {\"type\": \"name\", \"properties\": {\"name\": \"EPSG:<code>\"}} is understood)");
@@ -359,7 +359,7 @@ public final class GeoJsonLayers {
         }
 
         static Geometry fromGeoJson(JsonNode g) {
-            String type = g.path("type").asText("");
+            String type = java.util.Objects.toString(g.path("type").textValue(), "");
             if (type.equals("GeometryCollection")) {
                 JsonNode gs = g.get("geometries");
                 if (gs == null || !gs.isArray()) {
