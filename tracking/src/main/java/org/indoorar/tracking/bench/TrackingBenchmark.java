@@ -57,15 +57,15 @@ import org.opencv.imgcodecs.Imgcodecs;
 public final class TrackingBenchmark {
 
     /** What to run; small numbers keep a development run short. */
-    public record Options(int timingFrames, int framesPerView, int jitterFrames, boolean includeAprilTag,
-                          List<int[]> resolutions) {
-        public static final Options DEFAULT = new Options(60, 6, 90, true,
+    public record Options(int timingFrames, int framesPerView, int jitterFrames, double corridorSeconds,
+                          boolean includeAprilTag, List<int[]> resolutions) {
+        public static final Options DEFAULT = new Options(60, 6, 90, 5.0, true,
                 List.of(new int[] {640, 480}, new int[] {1280, 720}, new int[] {1920, 1080}));
     }
 
     /** One row of the accuracy table. */
-    public record AccuracyRow(String method, double distance, int frames, double detectionRate, double medianMm,
-                              double p95Mm, double medianRotDeg) {
+    public record AccuracyRow(String scenario, String method, double distance, int frames, double detectionRate,
+                              double medianMm, double p95Mm, double medianRotDeg) {
     }
 
     /** One row of the timing table. */
@@ -101,7 +101,9 @@ public final class TrackingBenchmark {
         for (int[] res : options.resolutions()) {
             timing.addAll(timing(res[0], res[1]));
         }
-        List<AccuracyRow> accuracy = accuracy();
+        List<AccuracyRow> accuracy = new ArrayList<>(accuracy(Scenarios.distanceSweep(options.framesPerView(), 30, 5),
+                "sweep", true));
+        accuracy.addAll(accuracy(Scenarios.corridorWalk(options.corridorSeconds(), 30, 7), "corridor", false));
         List<JitterRow> jitter = jitter(2.0);
         return new Report(timing, accuracy, jitter);
     }
@@ -204,7 +206,7 @@ public final class TrackingBenchmark {
         private final CameraIntrinsics k;
         private final MarkerDetector detector;
         private final MarkerPoseEstimator estimator = new MarkerPoseEstimator(
-                new MarkerPoseEstimator.Settings(1e9, 3, 0.15));
+                new MarkerPoseEstimator.Settings(1e9, 3, 0.15, 0));
         private StageTimes last = StageTimes.ZERO;
 
         PerMarkerMethod(String name, MarkerLibrary lib, CameraIntrinsics k, CornerRefinement r) {
@@ -270,28 +272,38 @@ public final class TrackingBenchmark {
         Scenarios.Scenario sc = Scenarios.corridorWalk(options.timingFrames() / 30.0 + 1, 30, 11);
         List<Sample> samples = render(sc, k, options.timingFrames(), "corridor walk");
         List<TimingRow> rows = new ArrayList<>();
-        boolean april = options.includeAprilTag();
-        for (Method m : methods(sc.scene().library(), k, true, april)) {
-            try (m) {
-                // warm-up: the JIT and OpenCV's first-call allocations
-                for (int i = 0; i < Math.min(5, samples.size()); i++) {
+        List<Method> ms = methods(sc.scene().library(), k, true, options.includeAprilTag());
+        try {
+            // Warm-up: one untimed pass of every method (the JIT, OpenCV's first-call allocations).
+            for (Method m : ms) {
+                int warm = m.name().contains("apriltag") ? Math.min(5, samples.size()) : samples.size();
+                for (int i = 0; i < warm; i++) {
                     m.poses(samples.get(i).frame());
                 }
                 if (m instanceof PipelineMethod pm) {
                     pm.reset();
                 }
-                StageTimes sum = StageTimes.ZERO;
-                double[] totals = new double[samples.size()];
-                for (int i = 0; i < samples.size(); i++) {
-                    m.poses(samples.get(i).frame());
-                    sum = sum.plus(m.lastTimes());
-                    totals[i] = m.lastTimes().totalMs();
-                }
-                Arrays.sort(totals);
-                rows.add(new TimingRow(m.name(), w, h, sum.dividedBy(samples.size()), percentile(totals, 0.95)));
-                progress.printf(Locale.ROOT, "  %-22s %4dx%-4d %.2f ms/frame%n", m.name(), w, h,
-                        sum.dividedBy(samples.size()).totalMs());
             }
+            // Timed: the methods take turns frame by frame, so that the load of the machine (other
+            // processes) falls on all of them alike.
+            StageTimes[] sums = new StageTimes[ms.size()];
+            double[][] totals = new double[ms.size()][samples.size()];
+            java.util.Arrays.fill(sums, StageTimes.ZERO);
+            for (int i = 0; i < samples.size(); i++) {
+                for (int j = 0; j < ms.size(); j++) {
+                    ms.get(j).poses(samples.get(i).frame());
+                    sums[j] = sums[j].plus(ms.get(j).lastTimes());
+                    totals[j][i] = ms.get(j).lastTimes().totalMs();
+                }
+            }
+            for (int j = 0; j < ms.size(); j++) {
+                Arrays.sort(totals[j]);
+                StageTimes mean = sums[j].dividedBy(samples.size());
+                rows.add(new TimingRow(ms.get(j).name(), w, h, mean, percentile(totals[j], 0.95)));
+                progress.printf(Locale.ROOT, "  %-22s %4dx%-4d %.2f ms/frame%n", ms.get(j).name(), w, h, mean.totalMs());
+            }
+        } finally {
+            ms.forEach(Method::close);
         }
         release(samples);
         return rows;
@@ -299,17 +311,22 @@ public final class TrackingBenchmark {
 
     // ---------------------------------------------------------------- accuracy
 
-    private List<AccuracyRow> accuracy() {
+    /**
+     * Accuracy by distance bin over a scenario's frames.
+     *
+     * @param standalone every frame on its own (the sweep's views are unrelated); otherwise the tracker
+     *                   runs through the recording as it would live (previous frames help)
+     */
+    private List<AccuracyRow> accuracy(Scenarios.Scenario sc, String scenario, boolean standalone) {
         CameraIntrinsics k = CameraIntrinsics.ideal(640, 480, FOV);
-        Scenarios.Scenario sc = Scenarios.distanceSweep(options.framesPerView(), 30, 5);
-        List<Sample> samples = render(sc, k, Integer.MAX_VALUE, "distance sweep");
+        List<Sample> samples = render(sc, k, Integer.MAX_VALUE, scenario);
         List<AccuracyRow> rows = new ArrayList<>();
         for (Method m : methods(sc.scene().library(), k, false, options.includeAprilTag())) {
             try (m) {
                 Map<Double, List<double[]>> byDistance = new TreeMap<>();
                 Map<Double, int[]> counts = new TreeMap<>();
                 for (Sample s : samples) {
-                    if (m instanceof PipelineMethod pm) {
+                    if (standalone && m instanceof PipelineMethod pm) {
                         pm.reset(); // every view stands alone: no help from the previous frame
                     }
                     double bin = bin(s.distance());
@@ -329,11 +346,11 @@ public final class TrackingBenchmark {
                     List<double[]> errs = byDistance.getOrDefault(e.getKey(), List.of());
                     double[] pos = errs.stream().mapToDouble(a -> a[0]).sorted().toArray();
                     double[] rot = errs.stream().mapToDouble(a -> a[1]).sorted().toArray();
-                    rows.add(new AccuracyRow(m.name(), e.getKey(), e.getValue()[0],
+                    rows.add(new AccuracyRow(scenario, m.name(), e.getKey(), e.getValue()[0],
                             e.getValue()[1] / (double) e.getValue()[0], percentile(pos, 0.5), percentile(pos, 0.95),
                             percentile(rot, 0.5)));
                 }
-                progress.printf(Locale.ROOT, "  accuracy of %s done%n", m.name());
+                progress.printf(Locale.ROOT, "  accuracy of %s on the %s done%n", m.name(), scenario);
             }
         }
         release(samples);
@@ -421,15 +438,24 @@ public final class TrackingBenchmark {
                     t.method(), t.width(), t.height(), s.detectMs(), s.refineMs(), s.poseMs(), s.fuseMs(),
                     s.smoothMs(), s.totalMs(), t.p95TotalMs()));
         }
-        sb.append("\nAccuracy by distance from the camera to the middle of the marker pair (640x480, unsmoothed;"
-                + " per-marker methods count each marker's pose as one sample):\n\n");
-        sb.append("| method | distance m | frames | detection rate | median position error mm |"
-                + " p95 position error mm | median rotation error deg |\n");
-        sb.append("|---|---:|---:|---:|---:|---:|---:|\n");
-        for (AccuracyRow a : r.accuracy()) {
-            sb.append(String.format(Locale.ROOT, "| %s | %.1f | %d | %.0f%% | %.1f | %.1f | %.2f |%n", a.method(),
-                    a.distance(), a.frames(), a.detectionRate() * 100, a.medianMm(), a.p95Mm(), a.medianRotDeg()));
+        for (String scenario : List.of("sweep", "corridor")) {
+            sb.append(scenario.equals("sweep")
+                    ? "\nAccuracy, distance sweep (two markers 0.5 m apart; 0, 20, 40 and 55 degrees off the wall normal;"
+                      + " every view on its own), by distance from the camera to the middle of the pair:\n\n"
+                    : "\nAccuracy, corridor walk (two markers 1.2 m apart, walking toward them at 1 m/s from about 6 m,"
+                      + " seen obliquely; tracked as a recording), by distance to the middle of the pair:\n\n");
+            sb.append("| method | distance m | frames | detection rate | median position error mm |"
+                    + " p95 position error mm | median rotation error deg |\n");
+            sb.append("|---|---:|---:|---:|---:|---:|---:|\n");
+            for (AccuracyRow a : r.accuracy()) {
+                if (!a.scenario().equals(scenario)) {
+                    continue;
+                }
+                sb.append(String.format(Locale.ROOT, "| %s | %.1f | %d | %.0f%% | %.1f | %.1f | %.2f |%n", a.method(),
+                        a.distance(), a.frames(), a.detectionRate() * 100, a.medianMm(), a.p95Mm(), a.medianRotDeg()));
+            }
         }
+        sb.append("\n(Unsmoothed. Per-marker methods count each marker's pose as one sample.)\n");
         sb.append("\nStill camera (RMS distance of the positions from their mean; bias = distance of the mean"
                 + " from the truth):\n\n");
         sb.append("| method | distance m | RMS jitter mm | bias mm |\n|---|---:|---:|---:|\n");

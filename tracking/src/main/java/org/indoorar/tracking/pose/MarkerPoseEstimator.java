@@ -18,7 +18,8 @@ import org.opencv.core.Mat;
  * line of sight, which for a small or distant marker reproject almost equally well. The estimator
  * keeps both ({@link MarkerPose#alternative()}); the chosen one is the one that reprojects clearly
  * better, otherwise the one nearer a prediction ({@link #resolve}), otherwise the better reprojection
- * marked {@link MarkerPose.Choice#AMBIGUOUS}.
+ * marked {@link MarkerPose.Choice#AMBIGUOUS}. Markers seen too small or too obliquely
+ * ({@link Settings#minSidePx()}) give no pose.
  *
  * <p>Frames and units: corners in raw image pixels; the marker side in metres; poses T_CM (marker
  * frame of DESIGN.md into OpenCV's camera frame), metres. Holds no state; thread-safe.
@@ -31,9 +32,12 @@ public final class MarkerPoseEstimator {
      * @param clearRatio             the better solution wins on reprojection alone when the other's error
      *                               is at least this many times larger ...; default 3
      * @param clearMarginPx          ... and larger by at least this many pixels; default 0.15
+     * @param minSidePx              a marker whose shortest side is below this (pixels) gives no pose: seen
+     *                               that small (far, or nearly edge on) its corners cannot tell the two IPPE
+     *                               solutions apart and a wrong one puts the user metres away; default 6
      */
-    public record Settings(double maxReprojectionErrorPx, double clearRatio, double clearMarginPx) {
-        public static final Settings DEFAULT = new Settings(2.0, 3.0, 0.15);
+    public record Settings(double maxReprojectionErrorPx, double clearRatio, double clearMarginPx, double minSidePx) {
+        public static final Settings DEFAULT = new Settings(2.0, 3.0, 0.15, 6);
     }
 
     private final Settings settings;
@@ -54,6 +58,14 @@ public final class MarkerPoseEstimator {
      * @param sideMetres side of the marker's black square, metres
      */
     public Optional<MarkerPose> estimate(MarkerDetection d, double sideMetres, CameraIntrinsics intrinsics) {
+        double shortest = Double.MAX_VALUE;
+        for (int i = 0; i < 4; i++) {
+            int j = (i + 1) % 4;
+            shortest = Math.min(shortest, Math.hypot(d.x(j) - d.x(i), d.y(j) - d.y(i)));
+        }
+        if (shortest < settings.minSidePx()) {
+            return Optional.empty();
+        }
         double h = sideMetres / 2;
         double[] obj = {-h, h, 0, h, h, 0, h, -h, 0, -h, -h, 0};
         double[] img = d.corners();

@@ -17,8 +17,9 @@ import picocli.CommandLine.Spec;
         description = {"Benchmark the tracker on synthetic video with exact ground truth (60 degree view, 200 mm",
                 "DICT_4X4_50 markers, blur 0.7 px, noise 3, JPEG 95), beside plain OpenCV in the same run:",
                 "milliseconds per frame of each stage at each resolution, the accuracy table by distance",
-                "(detection rate, median and 95th percentile position error, median rotation error) and the",
-                "RMS jitter of a still camera at 2 m. Prints Markdown tables; progress on stderr."})
+                "(detection rate, median and 95th percentile position error, median rotation error) on a",
+                "distance sweep and on a corridor walk, and the RMS jitter of a still camera at 2 m.",
+                "Prints Markdown tables; progress on stderr."})
 public final class TrackingBenchCommand implements Callable<Integer> {
 
     @Spec
@@ -36,6 +37,10 @@ public final class TrackingBenchCommand implements Callable<Integer> {
             description = "Frames of the still camera (default ${DEFAULT-VALUE})")
     int jitterFrames;
 
+    @Option(names = "--corridor-seconds", defaultValue = "5", paramLabel = "S",
+            description = "Length of the corridor walk of the second accuracy table (default ${DEFAULT-VALUE} s)")
+    double corridorSeconds;
+
     @Option(names = "--no-apriltag", description = "Leave out OpenCV's slow AprilTag refinement")
     boolean noAprilTag;
 
@@ -47,6 +52,9 @@ public final class TrackingBenchCommand implements Callable<Integer> {
     public Integer call() {
         if (timingFrames < 1 || framesPerView < 1 || jitterFrames < 2) {
             throw new UserError("--timing-frames and --frames-per-view must be at least 1, --jitter-frames at least 2");
+        }
+        if (!(corridorSeconds >= 0.1) || corridorSeconds > 60) {
+            throw new UserError("--corridor-seconds must be 0.1 to 60 seconds, got " + corridorSeconds);
         }
         List<int[]> res = new ArrayList<>();
         for (String r : resolutions) {
@@ -64,7 +72,7 @@ public final class TrackingBenchCommand implements Callable<Integer> {
         }
         PrintStream progress = System.err;
         TrackingBenchmark.Report report = new TrackingBenchmark(new TrackingBenchmark.Options(timingFrames,
-                framesPerView, jitterFrames, !noAprilTag, res), progress).run();
+                framesPerView, jitterFrames, corridorSeconds, !noAprilTag, res), progress).run();
         spec.commandLine().getOut().println(machine());
         spec.commandLine().getOut().println(TrackingBenchmark.markdown(report));
         spec.commandLine().getOut().flush();
