@@ -61,9 +61,20 @@ public final class Picker {
                 best = r;
             }
         }
-        if (best == null) {
-            return Optional.empty();
-        }
+        return best == null ? Optional.empty() : Optional.of(result(best, ray, site));
+    }
+
+    /**
+     * The pick result of a hit found by any closest-hit search (jME's, or an accelerated one over
+     * a static scene): the hit point recomputed in double against the hit triangle, the normal
+     * facing the ray's origin, the element id of the hit geometry.
+     *
+     * @param hit  a collision of {@code ray} with a triangle mesh
+     * @param ray  the ray, jME coordinates of {@code site}
+     * @param site the site frame of the scene
+     */
+    public static PickResult result(CollisionResult hit, Ray ray, SiteFrame site) {
+        CollisionResult best = hit;
         Geometry g = best.getGeometry();
         Triangle tri = new Triangle();
         g.getMesh().getTriangle(best.getTriangleIndex(), tri);
@@ -92,7 +103,7 @@ public final class Picker {
         }
         Vec3 world = site.jmeToWorld(p[0], p[1], p[2]);
         Vec3 normal = SiteFrame.jmeToSite(n[0], n[1], n[2]).normalized();
-        return Optional.of(new PickResult(ElementIds.of(g), g.getName(), world, normal, t, best.getTriangleIndex()));
+        return new PickResult(ElementIds.of(g), g.getName(), world, normal, t, best.getTriangleIndex());
     }
 
     private static boolean triangles(Mesh m) {

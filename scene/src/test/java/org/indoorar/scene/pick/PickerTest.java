@@ -96,4 +96,19 @@ class PickerTest {
         sg.setModelVisible(false);
         assertThat(Picker.pickCentre(sg.model(), cam, sg.site())).isEmpty();
     }
+
+    @Test
+    void acceleratedClosestHitGivesTheSameResult() throws IOException {
+        SceneGraph sg = room();
+        Camera cam = eastLookingCamera(sg, new Vec3(300_011.0, 5_000_020.3, 21.6));
+        org.indoorar.scene.bench.ClosestHit fast = new org.indoorar.scene.bench.ClosestHit(sg.model());
+        for (Vec3 target : new Vec3[] {new Vec3(300_015.25, 5_000_021.2345, 21.7891), new Vec3(300_013.5, 5_000_019.0, 20.0)}) {
+            Vector3f s = cam.getScreenCoordinates(sg.site().worldToJme(target));
+            com.jme3.math.Ray ray = Picker.ray(cam, new Vector2f(s.x, s.y));
+            PickResult a = Picker.pick(sg.model(), ray, sg.site()).orElseThrow();
+            PickResult b = Picker.result(fast.pick(ray), ray, sg.site());
+            assertThat(b).isEqualTo(a);
+            assertThat(b.world().distance(target)).isLessThan(1e-3);
+        }
+    }
 }
