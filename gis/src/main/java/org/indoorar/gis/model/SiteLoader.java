@@ -19,7 +19,8 @@ import org.locationtech.jts.geom.Puntal;
  * names containing {@code floor}, {@code room} or {@code plan} are floor plans; {@code block},
  * {@code pedestrian}, {@code ground}, {@code area}, {@code park} or {@code lawn} are ground
  * polygons; {@code point}, {@code light}, {@code tree}, {@code object} or {@code furniture} are
- * point objects; otherwise a layer of polygons is buildings and a layer of points is point objects.
+ * point objects; {@code track} or {@code walk} (a recorded walk) is drawn only; otherwise a layer of
+ * polygons is buildings and a layer of points is point objects.
  */
 public final class SiteLoader {
 
@@ -65,6 +66,9 @@ public final class SiteLoader {
     /** The role of a layer, from its name, else from its geometries. */
     public static Site.Role roleOf(FeatureLayer l) {
         String n = l.name().toLowerCase(Locale.ROOT);
+        if (containsAny(n, "track", "walk")) {
+            return Site.Role.OTHER; // a recorded walk: drawn, never placed as objects
+        }
         if (containsAny(n, "floor", "room", "plan")) {
             return Site.Role.FLOOR_PLAN;
         }

@@ -85,6 +85,26 @@ class GisCliTest {
     }
 
     @Test
+    void trackWritesAPointLayerThatReadsBack() throws Exception {
+        Path poses = dir.resolve("poses.csv");
+        Files.writeString(poses, "frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers\n"
+                + "0,0,1,298600.5,5039680.25,31,0.5,-0.5,0.5,-0.5,3;7\n"
+                + "1,33,0,,,,,,,,\n"
+                + "2,66,1,298601.5,5039680.25,31,0.5,-0.5,0.5,-0.5,7\n");
+        Path gpkg = dir.resolve("track.gpkg");
+        CliRun r = CliRun.of("gis", "track", poses.toString(), "--out", gpkg.toString());
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).contains("3 frames, 2 tracked, 1 lost");
+        var back = org.indoorar.gis.track.TrackLayers.read(gpkg, org.indoorar.gis.crs.Crs.MTM8);
+        assertThat(back).hasSize(3);
+        assertThat(back.get(2).x()).isEqualTo(298601.5);
+        assertThat(back.get(0).markers()).containsExactly(3, 7);
+        assertThat(back.get(0).headingDeg()).isCloseTo(90.0, org.assertj.core.data.Offset.offset(1e-9));
+        CliRun info = CliRun.of("gis", "info", gpkg.toString());
+        assertThat(info.out()).contains("layer 'track'", "features:   3 (2 Point, 1 without geometry)", "role:       other");
+    }
+
+    @Test
     void badInputExitsTwoWithOneLine() throws Exception {
         Path broken = dir.resolve("broken.geojson");
         Files.writeString(broken, "{\"type\": \"FeatureCollection\",\n \"features\": [ {\"type\": \"Feature\",, } ]}");
