@@ -10,6 +10,8 @@ import com.jme3.input.event.KeyInputEvent;
 import com.jme3.input.event.MouseButtonEvent;
 import com.jme3.input.event.MouseMotionEvent;
 import com.jme3.input.event.TouchEvent;
+import com.jme3.math.Ray;
+import com.jme3.math.Vector2f;
 import com.jme3.renderer.Camera;
 import com.jme3.scene.Spatial;
 import java.util.Objects;
@@ -31,6 +33,7 @@ public final class AutoPickState extends BaseAppState {
 
     private final Camera camera;
     private final Spatial scene;
+    private final HitFinder finder;
     private final SiteFrame site;
     private final LongSupplier clock;
     private final IdleDetector idle;
@@ -48,8 +51,18 @@ public final class AutoPickState extends BaseAppState {
      */
     public AutoPickState(Camera camera, Spatial scene, SiteFrame site, LongSupplier clock, IdleDetector idle,
                          AutoPickListener listener) {
+        this(camera, scene, HitFinder.of(scene), site, clock, idle, listener);
+    }
+
+    /**
+     * As above, with a closest-hit search of its own (e.g. an accelerated one over a static model);
+     * {@code scene} is the subtree whose geometric state is refreshed before a pick when it is a root.
+     */
+    public AutoPickState(Camera camera, Spatial scene, HitFinder finder, SiteFrame site, LongSupplier clock,
+                         IdleDetector idle, AutoPickListener listener) {
         this.camera = Objects.requireNonNull(camera, "camera");
         this.scene = Objects.requireNonNull(scene, "scene");
+        this.finder = Objects.requireNonNull(finder, "finder");
         this.site = Objects.requireNonNull(site, "site");
         this.clock = Objects.requireNonNull(clock, "clock");
         this.idle = Objects.requireNonNull(idle, "idle");
@@ -91,7 +104,8 @@ public final class AutoPickState extends BaseAppState {
             if (scene.getParent() == null) {
                 scene.updateGeometricState();
             }
-            listener.picked(Picker.pickCentre(scene, camera, site).orElse(null));
+            Ray ray = Picker.ray(camera, new Vector2f(camera.getWidth() / 2f, camera.getHeight() / 2f));
+            listener.picked(Picker.pick(finder, ray, site).orElse(null));
         }
     }
 

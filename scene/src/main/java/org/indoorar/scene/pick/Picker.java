@@ -49,6 +49,17 @@ public final class Picker {
 
     /** Picks the closest triangle hit by a ray given in jME coordinates of {@code site}. */
     public static Optional<PickResult> pick(Spatial scene, Ray ray, SiteFrame site) {
+        return pick(HitFinder.of(scene), ray, site);
+    }
+
+    /** Picks with any closest-hit search (e.g. an accelerated one over a static model). */
+    public static Optional<PickResult> pick(HitFinder finder, Ray ray, SiteFrame site) {
+        CollisionResult best = finder.closest(ray);
+        return best == null ? Optional.empty() : Optional.of(result(best, ray, site));
+    }
+
+    /** jME's closest hit of a triangle mesh under {@code scene} not culled, or null. */
+    static CollisionResult closestTriangleHit(Spatial scene, Ray ray) {
         CollisionResults results = new CollisionResults();
         scene.collideWith(ray, results);
         CollisionResult best = null;
@@ -61,7 +72,7 @@ public final class Picker {
                 best = r;
             }
         }
-        return best == null ? Optional.empty() : Optional.of(result(best, ray, site));
+        return best;
     }
 
     /**
