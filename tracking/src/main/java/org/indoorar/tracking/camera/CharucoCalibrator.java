@@ -3,6 +3,10 @@ package org.indoorar.tracking.camera;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
+import java.util.Optional;
+import java.util.function.Consumer;
+import org.indoorar.tracking.video.Frame;
+import org.indoorar.tracking.video.VideoSource;
 import org.indoorar.tracking.OpenCvNatives;
 import org.opencv.calib3d.Calib3d;
 import org.opencv.core.CvType;
@@ -116,6 +120,35 @@ public final class CharucoCalibrator implements AutoCloseable {
         View v = new View(name, n, use);
         views.add(v);
         return v;
+    }
+
+    /**
+     * Collects views from a running source (a live camera, or a recording of one): each frame at least
+     * {@code intervalMs} after the last view used is tried, until {@code views} views are used or the
+     * source ends. The caller opens and closes the source.
+     *
+     * @param progress told of each view used ("view 3 of 20: 24 corners")
+     * @return the number of views used
+     */
+    public int collect(VideoSource source, int views, long intervalMs, Consumer<String> progress) {
+        long last = Long.MIN_VALUE / 2;
+        while (usableViews() < views) {
+            Optional<Frame> f = source.next();
+            if (f.isEmpty()) {
+                break;
+            }
+            try (Frame frame = f.get()) {
+                if (frame.timeMs() - last < intervalMs) {
+                    continue;
+                }
+                View v = addView(frame.image(), "frame " + frame.index());
+                if (v.used()) {
+                    last = frame.timeMs();
+                    progress.accept("view " + usableViews() + " of " + views + ": " + v.corners() + " corners");
+                }
+            }
+        }
+        return usableViews();
     }
 
     /** Views used so far. */

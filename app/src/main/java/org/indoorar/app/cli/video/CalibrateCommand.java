@@ -9,7 +9,6 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
-import java.util.Optional;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
@@ -18,7 +17,6 @@ import org.indoorar.tracking.camera.CharucoBoardSpec;
 import org.indoorar.tracking.camera.CharucoCalibrator;
 import org.indoorar.tracking.camera.IntrinsicsFiles;
 import org.indoorar.tracking.video.CameraSource;
-import org.indoorar.tracking.video.Frame;
 import org.indoorar.tracking.video.ImageFolderSource;
 import org.indoorar.tracking.video.VideoException;
 import org.opencv.core.Mat;
@@ -169,24 +167,8 @@ public final class CalibrateCommand implements Callable<Integer> {
             cam.open();
             err.printf(Locale.ROOT, "camera %d: %dx%d at %.1f fps; show the board from many angles and distances%n",
                     input.cameraIndex, cam.width(), cam.height(), cam.fps());
-            long last = Long.MIN_VALUE / 2;
-            while (cal.usableViews() < views) {
-                Optional<Frame> f = cam.next();
-                if (f.isEmpty()) {
-                    break;
-                }
-                try (Frame frame = f.get()) {
-                    if (frame.timeMs() - last < intervalMs) {
-                        continue;
-                    }
-                    CharucoCalibrator.View v = cal.addView(frame.image(), "frame " + frame.index());
-                    if (v.used()) {
-                        last = frame.timeMs();
-                        err.printf(Locale.ROOT, "view %d of %d: %d corners%n", cal.usableViews(), views, v.corners());
-                    }
-                }
-            }
-        } catch (VideoException e) {
+            cal.collect(cam, views, intervalMs, err::println);
+        } catch (VideoException | IllegalArgumentException e) {
             throw new UserError(e.getMessage(), e);
         }
         if (Files.exists(out) && !Files.isRegularFile(out)) {
