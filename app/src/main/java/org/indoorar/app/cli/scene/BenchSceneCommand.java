@@ -139,12 +139,21 @@ public final class BenchSceneCommand implements Callable<Integer> {
                 System.getProperty("os.name"), System.getProperty("os.arch"), rt.maxMemory() / 1048576, load,
                 note.isBlank() ? "" : " " + note));
         sb.append("```\n").append(text).append("```\n\n");
+        sb.append(String.format(Locale.ROOT, "Goals: convert 1 M triangles <= 10 s: %s (%.1f s); load <= 3 s: %s (%.1f s); "
+                + "median pick <= 2 ms: %s (%.3f ms); heap <= 1 GB: %s (%.0f MB after loading, %.0f MB summed pool "
+                + "peaks, with -Xmx %d MB).%n%n", met(r.convertSeconds() <= 10), r.convertSeconds(), met(r.loadSeconds() <= 3),
+                r.loadSeconds(), met(r.pickMedianMs() <= 2), r.pickMedianMs(), met(r.heapPeakBytes() <= 1L << 30),
+                r.heapAfterLoadBytes() / 1048576.0, r.heapPeakBytes() / 1048576.0, rt.maxMemory() / 1048576));
         sb.append("Picks are rays from eye height (1.6 m) at random places of the floor in random horizontal "
                 + "directions (up to 11 degrees down); the closest hit's element id is looked up. Picking tests the "
                 + "geometries' world boxes, then intersects geometries in order of entry distance and stops past "
                 + "the best hit (`ClosestHit`). The render is Mesa's llvmpipe under Xvfb, a software renderer; "
                 + "the floor is 14,000 geometries.\n");
         return sb.toString();
+    }
+
+    private static String met(boolean ok) {
+        return ok ? "met" : "NOT met";
     }
 
     /** Replaces the "## Scene" section (up to the next "## " heading) or appends it; atomic. */
