@@ -43,6 +43,20 @@ public record MapView(double centreX, double centreY, double metresPerPixel, dou
         return new MapView(env.centre().x, env.centre().y, mpp, 0, width, height);
     }
 
+    /** A view turned so that {@code rotationDeg} points up, showing all of {@code env} with {@code marginPx} around it. */
+    public static MapView fit(Envelope env, int width, int height, int marginPx, double rotationDeg) {
+        if (env.isNull()) {
+            throw new IllegalArgumentException("nothing to fit: empty bounds");
+        }
+        double r = Math.toRadians(rotationDeg);
+        double c = Math.abs(Math.cos(r));
+        double s = Math.abs(Math.sin(r));
+        double w = Math.max(env.getWidth() * c + env.getHeight() * s, 1e-3);
+        double h = Math.max(env.getWidth() * s + env.getHeight() * c, 1e-3);
+        double mpp = Math.max(w / Math.max(1, width - 2 * marginPx), h / Math.max(1, height - 2 * marginPx));
+        return new MapView(env.centre().x, env.centre().y, mpp, rotationDeg, width, height);
+    }
+
     /**
      * "Central points on map": the user at the centre at the given scale, north up or heading up.
      * A user with an unknown heading keeps the map north up.

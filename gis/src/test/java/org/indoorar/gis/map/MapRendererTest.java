@@ -135,6 +135,18 @@ class MapRendererTest {
     }
 
     @Test
+    void aTurnedFitShowsEveryCorner() {
+        org.locationtech.jts.geom.Envelope env = new org.locationtech.jts.geom.Envelope(E, E + 400, N, N + 100);
+        MapView v = MapView.fit(env, 800, 600, 10, 30);
+        for (double[] c : new double[][] {{E, N}, {E + 400, N}, {E, N + 100}, {E + 400, N + 100}}) {
+            Point2D.Double p = v.toScreen(c[0], c[1]);
+            assertThat(p.x).isBetween(9.999, 790.001);
+            assertThat(p.y).isBetween(9.999, 590.001);
+        }
+        assertThat(MapView.fit(env, 800, 600, 10, 0).metresPerPixel()).isEqualTo(MapView.fit(env, 800, 600, 10).metresPerPixel());
+    }
+
+    @Test
     void scaleBarIsARoundLength() {
         assertThat(MapRenderer.scaleBarMetres(new MapView(E, N, 0.5, 0, 1000, 800))).isEqualTo(100.0);
         assertThat(MapRenderer.scaleBarMetres(new MapView(E, N, 2.7, 0, 1000, 800))).isEqualTo(500.0);

@@ -115,10 +115,8 @@ public final class GisMapCommand implements Callable<Integer> {
             if (scene.bounds().isNull()) {
                 throw new UserError("nothing to draw: the layers have no geometry");
             }
-            view = MapView.fit(scene.bounds(), wh[0], wh[1], 40);
-            if (headingUp && user != null && Double.isFinite(user.headingDeg())) {
-                view = view.rotatedTo(user.headingDeg());
-            }
+            double rot = headingUp && user != null && Double.isFinite(user.headingDeg()) ? user.headingDeg() : 0;
+            view = MapView.fit(scene.bounds(), wh[0], wh[1], 40, rot);
         }
         BufferedImage img = MapRenderer.renderImage(scene, view);
         try {
