@@ -60,6 +60,8 @@ public final class ModelLoader {
                 }
             };
             root = (Spatial) new GlbLoader().load(asset);
+            // Outside the asset cache the loader's scene node still hangs under its own root: detach it.
+            root.removeFromParent();
         } catch (RuntimeException e) {
             throw new IOException(glb + ": jME could not load it: " + e.getMessage(), e);
         }
