@@ -37,6 +37,8 @@
     <jts.version>1.20.0</jts.version>
     <proj4j.version>1.4.1</proj4j.version>
     <geopackage.version>6.6.5</geopackage.version>
+    <!-- the version GeoPackage's GeoJSON support brings; gis streams GeoJSON with its parser -->
+    <jackson.version>2.17.0</jackson.version>
     <pdfbox.version>3.0.6</pdfbox.version>
     <picocli.version>4.7.7</picocli.version>
     <flatlaf.version>3.6.1</flatlaf.version>
@@ -77,6 +79,7 @@
       <dependency><groupId>org.locationtech.proj4j</groupId><artifactId>proj4j</artifactId><version>${proj4j.version}</version></dependency>
       <dependency><groupId>org.locationtech.proj4j</groupId><artifactId>proj4j-epsg</artifactId><version>${proj4j.version}</version></dependency>
       <dependency><groupId>mil.nga.geopackage</groupId><artifactId>geopackage</artifactId><version>${geopackage.version}</version></dependency>
+      <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId><version>${jackson.version}</version></dependency>
       <!-- print, UI, CLI, logging -->
       <dependency><groupId>org.apache.pdfbox</groupId><artifactId>pdfbox</artifactId><version>${pdfbox.version}</version></dependency>
       <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId><version>${picocli.version}</version></dependency>

@@ -25,7 +25,7 @@
     </dependency>
     <!-- Already on the class path through geopackage (sf-geojson); declared because the GeoJSON
          reader uses its streaming parser directly (line and column in error messages). -->
-    <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId><version>2.17.0</version></dependency>
+    <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
   </dependencies>
 
