@@ -29,7 +29,7 @@ import org.indoorar.scene.place.Placement;
  * augmentation.
  *
  * <p>Each branch has a {@link DisplayStyle}; models added later take their branch's style. The
- * scene's default lights (an ambient and a sun) are on the model root and on the augmentation
+ * scene's default lights (an ambient, a sun and a fill) are on the model root and on the augmentation
  * root and switch with {@link #setLightsOn}.
  *
  * <p>Threading: build and change a detached SceneGraph on any one thread; once its roots are
@@ -57,11 +57,11 @@ public final class SceneGraph {
         roots.put(Branch.AUGMENTATION, new Node("augmentation"));
         styles.put(Branch.MODEL, DisplayStyle.DEFAULT);
         styles.put(Branch.AUGMENTATION, DisplayStyle.DEFAULT);
-        // One sun from the south-west, above (it lights roofs and the south and west faces seen
-        // from the default framing) and an ambient for Phong materials. Only one directional light:
-        // a second one (a fill) was observed to have no effect on jME 3.8's PBR materials here.
+        // A sun from the south-west, above, and a weaker fill from the north-east so no wall is
+        // black (PBR materials ignore ambient light); the ambient serves Phong materials.
         lights.add(new AmbientLight(ColorRGBA.White.mult(0.3f)));
         lights.add(new DirectionalLight(new Vector3f(0.4f, -1f, -0.3f).normalizeLocal(), ColorRGBA.White.mult(1.2f)));
+        lights.add(new DirectionalLight(new Vector3f(-0.5f, -0.4f, 0.6f).normalizeLocal(), ColorRGBA.White.mult(0.5f)));
         for (Node n : roots.values()) {
             lights.forEach(n::addLight);
         }

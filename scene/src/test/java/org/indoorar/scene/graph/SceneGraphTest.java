@@ -126,12 +126,12 @@ class SceneGraphTest {
     void lightsSwitchOffAndOn() {
         SceneGraph sg = new SceneGraph(SiteFrame.identity(), assets);
         int n = sg.model().getLocalLightList().size();
-        assertThat(n).isEqualTo(2);
+        assertThat(n).isEqualTo(3);
         sg.setLightsOn(false);
         assertThat(sg.model().getLocalLightList().size()).isZero();
         assertThat(sg.augmentation().getLocalLightList().size()).isZero();
         sg.setLightsOn(true);
-        assertThat(sg.model().getLocalLightList().size()).isEqualTo(2);
+        assertThat(sg.model().getLocalLightList().size()).isEqualTo(3);
     }
 
     @Test

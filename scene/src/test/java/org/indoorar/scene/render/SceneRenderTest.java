@@ -115,4 +115,24 @@ class SceneRenderTest {
         assertThat(black).isGreaterThan(W * H * 9 / 10);
         assertThat(black).isLessThan(W * H);
     }
+
+    @Test
+    void sunAndFillBothLightPbrFaces() {
+        // W-1 seen from the west is lit by the sun; from the east (its back, double-sided) only by the fill.
+        BufferedImage west = render(DisplayStyle.DEFAULT, "room-lit-from-west");
+        r.run(() -> {
+            r.app().getCamera().setLocation(scene.site().worldToJme(new Vec3(300_018, 5_000_020, 21.5)));
+            r.app().getCamera().lookAtDirection(new Vector3f(-1, 0, 0), Vector3f.UNIT_Y);
+        });
+        BufferedImage east = render(DisplayStyle.DEFAULT, "room-lit-from-east");
+        r.run(() -> {
+            r.app().getCamera().setLocation(scene.site().worldToJme(new Vec3(300_008, 5_000_020, 21.5)));
+            r.app().getCamera().lookAtDirection(new Vector3f(1, 0, 0), Vector3f.UNIT_Y);
+        });
+        int[] w = rgb(west, W / 2, H / 2);
+        int[] e = rgb(east, W / 2, H / 2);
+        assertThat(w[0]).as("sun-lit red %s", java.util.Arrays.toString(w)).isGreaterThan(40);
+        assertThat(e[0]).as("fill-lit red %s", java.util.Arrays.toString(e)).isGreaterThan(15);
+        assertThat(e[0]).isGreaterThan(e[1] * 2 + 5);
+    }
 }
