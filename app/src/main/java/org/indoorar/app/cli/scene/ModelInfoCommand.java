@@ -47,8 +47,8 @@ public final class ModelInfoCommand implements Callable<Integer> {
         if (g.min() == null) {
             o.println("bounds: none (no geometry)");
         } else {
-            double[] a = g.min();
-            double[] b = g.max();
+            double[] a = {g.min()[0] + 0.0, g.min()[1] + 0.0, g.min()[2] + 0.0}; // + 0.0: no "-0.000"
+            double[] b = {g.max()[0] + 0.0, g.max()[1] + 0.0, g.max()[2] + 0.0};
             o.println(String.format(Locale.ROOT, "bounds (site, m): x %.3f .. %.3f, y %.3f .. %.3f, z %.3f .. %.3f",
                     a[0], b[0], a[1], b[1], a[2], b[2]));
             o.println(String.format(Locale.ROOT, "bounds (world, m): E %.3f .. %.3f, N %.3f .. %.3f, H %.3f .. %.3f",
