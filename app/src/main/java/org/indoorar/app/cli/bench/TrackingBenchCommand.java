@@ -14,11 +14,12 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar bench tracking}: the tracker's stage times, accuracy by distance and still-camera jitter. */
 @Command(name = "tracking", mixinStandardHelpOptions = true,
-        description = {"Benchmark the tracker on synthetic video with exact ground truth (60 degree view, 200 mm",
-                "DICT_4X4_50 markers, blur 0.7 px, noise 3, JPEG 95), beside plain OpenCV in the same run:",
-                "milliseconds per frame of each stage at each resolution, the accuracy table by distance",
-                "(detection rate, median and 95th percentile position error, median rotation error) on a",
-                "distance sweep and on a corridor walk, and the RMS jitter of a still camera at 2 m.",
+        description = {"Benchmark the tracker on synthetic video with exact ground truth",
+                "(60 degree view, 200 mm DICT_4X4_50 markers, blur 0.7 px, noise 3, JPEG 95),",
+                "beside plain OpenCV in the same run: milliseconds per frame of each stage at",
+                "each resolution; accuracy by distance (detection rate, median and 95th",
+                "percentile position error, median rotation error) on a distance sweep and",
+                "on a corridor walk; the RMS jitter of a still camera at 2 m.",
                 "Prints Markdown tables; progress on stderr."})
 public final class TrackingBenchCommand implements Callable<Integer> {
 

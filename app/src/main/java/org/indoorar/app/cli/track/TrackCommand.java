@@ -39,11 +39,12 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar track}: the user's pose in the world for every frame of a video, an image folder or a camera. */
 @Command(name = "track", mixinStandardHelpOptions = true,
-        description = {"Track the markers of a library in a recording, an image folder or a live camera and write the",
-                "camera's pose in the world for every frame as a pose CSV",
-                "(frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers; untracked frames have tracked=0).",
-                "With --preview, also a video with the detected corners, the markers' axes and the pose drawn.",
-                "A live camera runs until Ctrl-C (or --max-frames)."})
+        description = {"Track the markers of a library in a recording, an image folder or a live",
+                "camera and write the camera's pose in the world for every frame as a pose",
+                "CSV (frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers; untracked frames have",
+                "tracked=0). With --preview, also a video with the detected corners, the",
+                "markers' axes and the pose drawn. A live camera runs until Ctrl-C (or",
+                "--max-frames)."})
 public final class TrackCommand implements Callable<Integer> {
 
     @Spec
