@@ -158,6 +158,22 @@ public record MarkerEntry(int markerId, String linkId, String caption, double si
         return new Pose(Vec3.of(position), org.indoorar.config.geom.Quat.of(q));
     }
 
+    /**
+     * The marker's pose in the camera, T_CM = T_WU^-1 . T_WM, for a user (camera) pose in the world:
+     * what the tracker should see. The inverse of {@link #userInWorld} for a marker without
+     * adjustments and a tracking scale of 1; used to predict a newly seen marker from the last pose.
+     *
+     * @param userInWorld camera centre in world coordinates and the rotation of camera-frame vectors
+     *                    (OpenCV axes) into world
+     */
+    public Matrix4d cameraFromMarker(Pose userInWorld) {
+        // Subtract the marker's location before inverting, so no large coordinate enters the product.
+        Vec3 rel = userInWorld.position().minus(location);
+        Matrix4d worldFromCameraLocal = new Pose(rel, userInWorld.rotation()).toMatrix();
+        Matrix4d markerRotation = worldFromMarker().setTranslation(0, 0, 0);
+        return worldFromCameraLocal.invert().mul(markerRotation);
+    }
+
     /** This marker with another id (everything else kept). */
     public MarkerEntry withMarkerId(int id) {
         return new MarkerEntry(id, linkId, caption, sideMm, location, normal, up, direction,

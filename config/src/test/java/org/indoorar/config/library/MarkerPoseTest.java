@@ -85,6 +85,17 @@ class MarkerPoseTest {
     }
 
     @Test
+    void cameraFromMarkerIsTheInverseOfUserInWorld() {
+        MarkerEntry m = marker(1, null, null, null);
+        Pose truth = cameraInWorld(m);
+        Matrix4d predicted = m.cameraFromMarker(truth);
+        assertThat(predicted.equals(cameraFromMarker(m, truth), 1e-9)).isTrue();
+        Pose back = m.userInWorld(predicted, 1.0);
+        assertThat(back.position().distance(truth.position())).isLessThan(1e-9);
+        assertThat(back.rotation().angleTo(truth.rotation())).isLessThan(1e-12);
+    }
+
+    @Test
     void trackingScaleMultipliesTheOffsetFromTheMarker() {
         // The paper-map case: on a 1:500 map, 1 real metre is 500 virtual metres.
         MarkerEntry m = marker(1, null, null, null);
