@@ -55,6 +55,9 @@ public final class BranchStyler {
     }
 
     private void style(Geometry g, DisplayStyle style) {
+        if (style.equals(DisplayStyle.DEFAULT) && !authored.containsKey(g)) {
+            return; // never restyled: it is as authored already (no material copies for big models)
+        }
         Authored a = authored.computeIfAbsent(g, k -> new Authored(k.getMaterial(), k.getMesh(), k.getQueueBucket()));
         Mesh mesh = a.mesh();
         boolean points = style.mode() == DisplayMode.POINT_CLOUD;
