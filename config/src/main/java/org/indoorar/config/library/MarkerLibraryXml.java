@@ -133,6 +133,9 @@ public final class MarkerLibraryXml {
         }
         Path tmp = Files.createTempFile(dir, "." + target.getFileName() + ".", ".tmp");
         try {
+            // A temporary file is private to its owner; the library keeps the permissions of the file it
+            // replaces, or gets the ordinary ones of a new file.
+            copyPermissions(target, tmp);
             try (OutputStream out = Files.newOutputStream(tmp)) {
                 Marshaller m = CONTEXT.createMarshaller();
                 m.setProperty(Marshaller.JAXB_FORMATTED_OUTPUT, Boolean.TRUE);
@@ -150,6 +153,16 @@ public final class MarkerLibraryXml {
         } finally {
             Files.deleteIfExists(tmp);
         }
+    }
+
+    private static void copyPermissions(Path target, Path tmp) throws IOException {
+        if (!Files.getFileStore(tmp).supportsFileAttributeView(java.nio.file.attribute.PosixFileAttributeView.class)) {
+            return;
+        }
+        java.util.Set<java.nio.file.attribute.PosixFilePermission> perms = Files.exists(target)
+                ? Files.getPosixFilePermissions(target)
+                : java.nio.file.attribute.PosixFilePermissions.fromString("rw-r--r--");
+        Files.setPosixFilePermissions(tmp, perms);
     }
 
     // ---------------------------------------------------------------- reading

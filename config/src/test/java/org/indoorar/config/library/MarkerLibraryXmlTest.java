@@ -105,6 +105,22 @@ class MarkerLibraryXmlTest {
     }
 
     @Test
+    void saveGivesOrdinaryPermissionsAndKeepsThoseOfTheFileItReplaces() throws Exception {
+        org.junit.jupiter.api.Assumptions.assumeTrue(
+                Files.getFileStore(dir).supportsFileAttributeView(java.nio.file.attribute.PosixFileAttributeView.class));
+        Path f = write(dir, "lib.xml", HEAD + goodMarker(1) + TAIL);
+        MarkerLibrary lib = MarkerLibraryXml.load(f);
+        Path fresh = dir.resolve("fresh.xml");
+        MarkerLibraryXml.save(lib, fresh);
+        assertThat(java.nio.file.attribute.PosixFilePermissions.toString(Files.getPosixFilePermissions(fresh)))
+                .isEqualTo("rw-r--r--");
+        Files.setPosixFilePermissions(f, java.nio.file.attribute.PosixFilePermissions.fromString("rw-rw-r--"));
+        MarkerLibraryXml.save(lib, f);
+        assertThat(java.nio.file.attribute.PosixFilePermissions.toString(Files.getPosixFilePermissions(f)))
+                .isEqualTo("rw-rw-r--");
+    }
+
+    @Test
     void aFailedSaveKeepsTheGoodFile() throws Exception {
         Path f = write(dir, "lib.xml", HEAD + goodMarker(1) + TAIL);
         String before = Files.readString(f);
