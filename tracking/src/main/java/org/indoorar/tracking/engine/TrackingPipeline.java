@@ -94,6 +94,8 @@ public final class TrackingPipeline implements AutoCloseable {
     private TrackingState state = TrackingState.SEARCHING;
     private Pose lastPose;
     private long lastSeenMs;
+    /** The last unsmoothed user pose in the world, to predict markers seen for the first time. */
+    private Pose lastRawPose;
 
     /**
      * @param library    the markers (their dictionary is the detector's) and the tracking scale
@@ -135,6 +137,7 @@ public final class TrackingPipeline implements AutoCloseable {
         smoother.reset();
         state = TrackingState.SEARCHING;
         lastPose = null;
+        lastRawPose = null;
     }
 
     /**
@@ -178,6 +181,8 @@ public final class TrackingPipeline implements AutoCloseable {
             Previous prev = previous.get(d.markerId());
             if (prev != null && frame.timeMs() - prev.timeMs() <= settings.previousFrameMaxAgeMs()) {
                 p = MarkerPoseEstimator.resolve(p, prev.cameraFromMarker(), MarkerPose.Choice.PREVIOUS_FRAME);
+            } else if (lastRawPose != null && frame.timeMs() - lastSeenMs <= settings.previousFrameMaxAgeMs()) {
+                p = resolveFromUserPose(p, entry.get(), lastRawPose);
             }
             obs.add(new JointPoseEstimator.Observation(entry.get(), d, p));
         }
@@ -194,6 +199,7 @@ public final class TrackingPipeline implements AutoCloseable {
             Pose smoothed = smoother.smooth(fix.get().userInWorld(), frame.timeMs());
             row = new TrackedPose(frame.index(), frame.timeMs(), true, smoothed, fix.get().markers());
             lastPose = smoothed;
+            lastRawPose = fix.get().userInWorld();
             lastSeenMs = frame.timeMs();
             state = TrackingState.TRACKING;
             for (Map.Entry<Integer, MarkerPose> e : fix.get().markerPoses().entrySet()) {
@@ -210,6 +216,22 @@ public final class TrackingPipeline implements AutoCloseable {
         StageTimes times = new StageTimes((t1 - t0) / 1e6, (t2 - t1) / 1e6, (t3 - t2) / 1e6, (t4 - t3) / 1e6,
                 (t5 - t4) / 1e6);
         return new FrameResult(row, state, lastPose, detections, fix.orElse(null), times, 0);
+    }
+
+    /**
+     * Resolves the ambiguity of a marker seen for the first time with the pose the user's last world
+     * pose predicts for it. Only the rotation is compared, so a marker's Translation and Scale
+     * adjustments and the tracking scale do not matter; a marker with a Rotation adjustment is left as
+     * it is (its prediction would be off by that rotation).
+     *
+     * @param lastUser the user's last unsmoothed pose in the world
+     */
+    static MarkerPose resolveFromUserPose(MarkerPose pose, MarkerEntry marker, Pose lastUser) {
+        if (!marker.rotation().equals(org.indoorar.config.geom.Vec3.ZERO)) {
+            return pose;
+        }
+        Pose predicted = Pose.of(marker.cameraFromMarker(lastUser));
+        return MarkerPoseEstimator.resolve(pose, predicted, MarkerPose.Choice.LAST_USER_POSE);
     }
 
     @Override

@@ -28,6 +28,11 @@ public record MarkerPose(int markerId, Pose cameraFromMarker, double reprojectio
         OTHER_MARKERS,
         /** Both reproject alike; the one nearer this marker's pose in the previous frame. */
         PREVIOUS_FRAME,
+        /**
+         * Both reproject alike and the marker is newly seen; the one nearer the pose predicted from the
+         * user's last pose in the world (T_CM = T_WU^-1 . T_WM).
+         */
+        LAST_USER_POSE,
         /** Both reproject alike and nothing else was known: the lower reprojection error, ambiguous. */
         AMBIGUOUS
     }

@@ -65,6 +65,44 @@ class TrackingPipelineTest {
         }
     }
 
+    /**
+     * A marker seen for the first time, alone and ambiguous (small, far, nearly frontal), right after a
+     * fix from two other markers: the user's last pose decides between the two IPPE solutions.
+     */
+    @Test
+    void aNewlySeenAmbiguousMarkerIsResolvedByTheLastUserPose() {
+        MarkerLibrary all = WorldScenes.wallOf(0.6, 3, 4, 5);
+        MarkerLibrary first = only(all, 3, 5);
+        MarkerLibrary second = only(all, 4);
+        Pose cam = WorldScenes.camera(4.5, 4, 0);
+        try (TrackingPipeline p = new TrackingPipeline(all, WorldScenes.VGA,
+                TrackingPipeline.Settings.DEFAULT.withSmoothing(false))) {
+            SyntheticFrame f1 = WorldScenes.render(first, cam, 0, 0);
+            FrameResult r1 = p.process(f1.frame());
+            f1.frame().release();
+            assertThat(r1.pose().markers()).containsExactlyInAnyOrder(3, 5);
+
+            SyntheticFrame f2 = WorldScenes.render(second, cam, 1, 33);
+            FrameResult r2 = p.process(f2.frame());
+            f2.frame().release();
+            assertThat(r2.pose().markers()).containsExactly(4);
+            org.indoorar.tracking.pose.MarkerPose mp = r2.fix().markerPoses().get(4);
+            assertThat(mp.alternative()).as("IPPE gave two solutions").isNotNull();
+            assertThat(mp.choice()).isEqualTo(org.indoorar.tracking.pose.MarkerPose.Choice.LAST_USER_POSE);
+            Pose truth = f2.marker(4).orElseThrow().cameraFromMarker();
+            assertThat(mp.cameraFromMarker().rotation().angleTo(truth.rotation()))
+                    .isLessThan(mp.alternative().rotation().angleTo(truth.rotation()));
+        }
+    }
+
+    private static MarkerLibrary only(MarkerLibrary lib, int... ids) {
+        java.util.List<org.indoorar.config.library.MarkerEntry> ms = new java.util.ArrayList<>();
+        for (int id : ids) {
+            ms.add(lib.byId(id).orElseThrow());
+        }
+        return new MarkerLibrary(lib.crs(), lib.dictionary(), ms);
+    }
+
     @Test
     void aFrameOfAnotherSizeThanTheIntrinsicsIsAClearError() {
         MarkerLibrary lib = WorldScenes.wallOf(0.45, 3);
