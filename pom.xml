@@ -12,6 +12,7 @@
   <description>Indoor video-based augmented reality for facility work</description>
 
   <modules>
+    <module>common</module>
     <module>config</module>
     <module>gltf</module>
     <module>tracking</module>
@@ -51,6 +52,7 @@
   <dependencyManagement>
     <dependencies>
       <!-- our modules -->
+      <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><version>${project.version}</version></dependency>
       <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-config</artifactId><version>${project.version}</version></dependency>
       <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-gltf</artifactId><version>${project.version}</version></dependency>
       <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-tracking</artifactId><version>${project.version}</version></dependency>

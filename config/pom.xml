@@ -12,6 +12,7 @@
   <name>IndoorAR config: marker library and configuration geometry</name>
 
   <dependencies>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId></dependency>
     <dependency><groupId>org.joml</groupId><artifactId>joml</artifactId></dependency>
     <dependency><groupId>jakarta.xml.bind</groupId><artifactId>jakarta.xml.bind-api</artifactId></dependency>
     <dependency><groupId>org.glassfish.jaxb</groupId><artifactId>jaxb-runtime</artifactId></dependency>

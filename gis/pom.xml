@@ -12,6 +12,7 @@
   <name>IndoorAR GIS: building layers, CRS, extrusion, 2D maps, track layers</name>
 
   <dependencies>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-gltf</artifactId></dependency>
     <dependency><groupId>org.locationtech.jts</groupId><artifactId>jts-core</artifactId></dependency>
     <dependency><groupId>org.locationtech.jts.io</groupId><artifactId>jts-io-common</artifactId></dependency>

@@ -12,6 +12,7 @@
   <name>IndoorAR glTF: a dependency-free glTF 2.0 (.glb) writer</name>
 
   <dependencies>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <!-- tests only: read the written files back with jME's own glTF loader -->
     <dependency><groupId>org.jmonkeyengine</groupId><artifactId>jme3-core</artifactId><scope>test</scope></dependency>

@@ -12,6 +12,7 @@
   <name>IndoorAR scene: VRML97 to glTF, the jME scene graph, augmentations, picking</name>
 
   <dependencies>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-config</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-gltf</artifactId></dependency>
     <dependency><groupId>org.jmonkeyengine</groupId><artifactId>jme3-core</artifactId></dependency>

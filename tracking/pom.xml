@@ -12,6 +12,7 @@
   <name>IndoorAR tracking: video, ArUco detection, pose in the world</name>
 
   <dependencies>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-config</artifactId></dependency>
     <dependency><groupId>org.openpnp</groupId><artifactId>opencv</artifactId></dependency>
     <dependency><groupId>org.joml</groupId><artifactId>joml</artifactId></dependency>

@@ -11,10 +11,8 @@ import java.io.InputStream;
 import java.io.OutputStream;
 import java.math.BigInteger;
 import java.net.URL;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
@@ -31,6 +29,7 @@ import javax.xml.stream.XMLStreamReader;
 import javax.xml.transform.sax.SAXSource;
 import javax.xml.validation.Schema;
 import javax.xml.validation.SchemaFactory;
+import org.indoorar.common.io.AtomicFiles;
 import org.indoorar.config.geom.Vec3;
 import org.indoorar.config.library.xml.XmlMarker;
 import org.indoorar.config.library.xml.XmlMarkerLibrary;
@@ -126,43 +125,18 @@ public final class MarkerLibraryXml {
         if (file == null) {
             throw new IllegalArgumentException("no file name given");
         }
-        Path target = file.toAbsolutePath();
-        Path dir = target.getParent();
-        if (dir != null) {
-            Files.createDirectories(dir);
-        }
-        Path tmp = Files.createTempFile(dir, "." + target.getFileName() + ".", ".tmp");
-        try {
-            // A temporary file is private to its owner; the library keeps the permissions of the file it
-            // replaces, or gets the ordinary ones of a new file.
-            copyPermissions(target, tmp);
+        XmlMarkerLibrary xml = toXml(library);
+        AtomicFiles.write(file, tmp -> {
             try (OutputStream out = Files.newOutputStream(tmp)) {
                 Marshaller m = CONTEXT.createMarshaller();
                 m.setProperty(Marshaller.JAXB_FORMATTED_OUTPUT, Boolean.TRUE);
                 m.setProperty(Marshaller.JAXB_ENCODING, "UTF-8");
                 m.setSchema(SCHEMA);
-                m.marshal(toXml(library), out);
+                m.marshal(xml, out);
+            } catch (JAXBException e) {
+                throw new IOException("could not write the marker library " + file + ": " + rootMessage(e), e);
             }
-            try {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } catch (JAXBException e) {
-            throw new IOException("could not write the marker library " + file + ": " + rootMessage(e), e);
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
-    }
-
-    private static void copyPermissions(Path target, Path tmp) throws IOException {
-        if (!Files.getFileStore(tmp).supportsFileAttributeView(java.nio.file.attribute.PosixFileAttributeView.class)) {
-            return;
-        }
-        java.util.Set<java.nio.file.attribute.PosixFilePermission> perms = Files.exists(target)
-                ? Files.getPosixFilePermissions(target)
-                : java.nio.file.attribute.PosixFilePermissions.fromString("rw-r--r--");
-        Files.setPosixFilePermissions(tmp, perms);
+        });
     }
 
     // ---------------------------------------------------------------- reading

@@ -265,6 +265,6 @@ public final class GisBenchmark {
             out = text.substring(0, start) + section + (rest.isEmpty() ? "" : "\n" + rest);
         }
         String finalText = out;
-        org.indoorar.gis.AtomicFiles.write(markdown, tmp -> Files.writeString(tmp, finalText));
+        org.indoorar.common.io.AtomicFiles.write(markdown, tmp -> Files.writeString(tmp, finalText));
     }
 }

@@ -197,7 +197,7 @@ public final class GeoJsonLayers {
      */
     public static void write(Path file, FeatureLayer layer, boolean rfc7946) throws IOException {
         FeatureLayer l = rfc7946 ? layer.transformedTo(Crs.WGS84) : layer;
-        org.indoorar.gis.AtomicFiles.write(file, tmp -> {
+        org.indoorar.common.io.AtomicFiles.write(file, tmp -> {
             try (com.fasterxml.jackson.core.JsonGenerator g = JSON.createGenerator(tmp.toFile(),
                     com.fasterxml.jackson.core.JsonEncoding.UTF8)) {
                 g.writeStartObject();

@@ -15,7 +15,7 @@ import mil.nga.geopackage.features.columns.GeometryColumns;
 import mil.nga.geopackage.features.user.FeatureColumn;
 import mil.nga.geopackage.features.user.FeatureTableMetadata;
 import mil.nga.sf.GeometryType;
-import org.indoorar.gis.AtomicFiles;
+import org.indoorar.common.io.AtomicFiles;
 import org.indoorar.gis.crs.EpsgWkt;
 import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.io.WKBWriter;

@@ -98,7 +98,7 @@ public final class SceneBench {
         boolean firstHit = pick(picker, bounds, rnd) != null;
         double firstPick = (System.nanoTime() - t0) / 1e6 + pickerSetup;
         double[] ms = new double[p.picks()];
-        int hits = firstHit ? 1 : 0;
+        int hits = 0; // the first pick (set-up) is reported apart, not among the timed ones
         for (int i = 0; i < p.picks(); i++) {
             long s = System.nanoTime();
             String id = pick(picker, bounds, rnd);

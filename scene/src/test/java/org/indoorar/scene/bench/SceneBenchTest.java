@@ -26,7 +26,7 @@ class SceneBenchTest {
         // generated at world coordinates: an origin was chosen and kept in double precision
         assertThat(info.origin().easting()).isEqualTo(297000);
         assertThat(info.origin().northing()).isEqualTo(5039031); // 7 x 6 rooms: min z = -5039000.75 - 5 * 5 - 5
-        assertThat(r.pickHits()).isGreaterThan(150); // rays at eye height inside walled rooms mostly hit
+        assertThat(r.pickHits()).isGreaterThan(150).isLessThanOrEqualTo(200); // rays at eye height inside walled rooms mostly hit
         assertThat(r.pickMedianMs()).isPositive();
         boolean noGl = Double.isNaN(r.framesPerSecond());
         if (Boolean.getBoolean("indoorar.requireGl")) {

@@ -16,7 +16,7 @@ import javax.xml.stream.XMLInputFactory;
 import javax.xml.stream.XMLStreamConstants;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
-import org.indoorar.tracking.io.AtomicFiles;
+import org.indoorar.common.io.AtomicFiles;
 import org.indoorar.tracking.io.InputFileException;
 
 /**

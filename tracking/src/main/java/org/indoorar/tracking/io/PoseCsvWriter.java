@@ -6,6 +6,7 @@ import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import org.indoorar.common.io.AtomicFiles;
 import org.indoorar.tracking.TrackedPose;
 
 /**

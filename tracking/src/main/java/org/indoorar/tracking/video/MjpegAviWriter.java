@@ -5,7 +5,7 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.indoorar.tracking.OpenCvNatives;
-import org.indoorar.tracking.io.AtomicFiles;
+import org.indoorar.common.io.AtomicFiles;
 import org.opencv.core.Mat;
 import org.opencv.core.MatOfInt;
 import org.opencv.core.Size;

@@ -1,4 +1,4 @@
-package org.indoorar.tracking.io;
+package org.indoorar.common.io;
 
 import java.io.IOException;
 import java.nio.file.AtomicMoveNotSupportedException;
