@@ -72,7 +72,8 @@ public final class TrackCommand implements Callable<Integer> {
                     + " resolution differs")
     Path camera;
 
-    @Option(names = "--out", paramLabel = "CSV", description = "Pose CSV to write (written whole at the end;"
+    @Option(names = "--out", paramLabel = "FILE", description = "Pose CSV to write, or a GIS track point layer when the name"
+            + " ends in .gpkg or .geojson (written whole at the end;"
             + " an existing file is replaced only then)")
     Path out;
 
@@ -146,7 +147,7 @@ public final class TrackCommand implements Callable<Integer> {
         PoseCsvWriter csv = null;
         MjpegAviWriter previewWriter = null;
         try {
-            csv = out == null ? null : new PoseCsvWriter(out);
+            csv = out == null || isTrackLayer(out) ? null : new PoseCsvWriter(out);
             double previewFps = source.fps() > 0 ? source.fps() : fps;
             previewWriter = preview == null ? null : new MjpegAviWriter(preview, k.width(), k.height(), previewFps);
         } catch (IOException | VideoException e) {
@@ -162,7 +163,8 @@ public final class TrackCommand implements Callable<Integer> {
             sides.put(m.markerId(), m.sideMetres());
         }
         PreviewPainter painter = new PreviewPainter(k, sides);
-        Listener listener = new Listener(csv, previewWriter, painter, err, total);
+        Listener listener = new Listener(csv, previewWriter, painter, err, total,
+                out != null && isTrackLayer(out));
         TrackingEngine engine = new TrackingEngine(source, pipeline,
                 live ? TrackingEngine.Mode.LATEST_FRAME : TrackingEngine.Mode.EVERY_FRAME, listener);
         Thread hook = new Thread(engine::stop, "indoorar-track-stop");
@@ -199,6 +201,9 @@ public final class TrackCommand implements Callable<Integer> {
         if (previewWriter != null) {
             previewWriter.close();
         }
+        if (listener.layerRows != null) {
+            writeTrackLayer(listener.layerRows, lib.crs());
+        }
         o.printf(Locale.ROOT, "%d frames, %d tracked (%.0f%%), %d dropped; %.1f ms a frame on average%n",
                 listener.frames.get(), listener.tracked.get(),
                 100.0 * listener.tracked.get() / Math.max(1, listener.frames.get()), engine.droppedFrames(),
@@ -210,6 +215,32 @@ public final class TrackCommand implements Callable<Integer> {
             o.println("wrote " + preview);
         }
         return 0;
+    }
+
+    /** Whether {@code file} names a GIS track point layer rather than a pose CSV. */
+    static boolean isTrackLayer(Path file) {
+        String n = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        return n.endsWith(".gpkg") || n.endsWith(".geojson");
+    }
+
+    /** Writes the tracked rows as a GIS point layer (time, heading, tracked or lost, markers) in the library's CRS. */
+    private void writeTrackLayer(java.util.List<org.indoorar.tracking.TrackedPose> rows, String crs) {
+        java.util.List<org.indoorar.gis.track.TrackPoint> points = new java.util.ArrayList<>(rows.size());
+        for (org.indoorar.tracking.TrackedPose r : rows) {
+            if (!r.tracked()) {
+                points.add(org.indoorar.gis.track.TrackPoint.lost(r.frame(), r.timeMs()));
+            } else {
+                var pos = r.pose().position();
+                var q = r.pose().rotation();
+                points.add(new org.indoorar.gis.track.TrackPoint(r.frame(), r.timeMs(), true, pos.x(), pos.y(), pos.z(),
+                        q.w(), q.x(), q.y(), q.z(), r.markers()));
+            }
+        }
+        try {
+            org.indoorar.gis.track.TrackLayers.write(points, org.indoorar.gis.crs.Crs.parse(crs), out);
+        } catch (IOException | RuntimeException e) {
+            throw new UserError(out + ": cannot write the track layer: " + e.getMessage(), e);
+        }
     }
 
     private VideoSource openSource() {
@@ -270,7 +301,12 @@ public final class TrackCommand implements Callable<Integer> {
         volatile double sumMs;
         private long lastProgress;
 
-        Listener(PoseCsvWriter csv, MjpegAviWriter preview, PreviewPainter painter, PrintWriter err, int total) {
+        /** The rows, kept for a track layer written at the end; null when writing a CSV. */
+        final java.util.List<org.indoorar.tracking.TrackedPose> layerRows;
+
+        Listener(PoseCsvWriter csv, MjpegAviWriter preview, PreviewPainter painter, PrintWriter err, int total,
+                 boolean keepRows) {
+            this.layerRows = keepRows ? java.util.Collections.synchronizedList(new java.util.ArrayList<>()) : null;
             this.csv = csv;
             this.preview = preview;
             this.painter = painter;
@@ -282,6 +318,9 @@ public final class TrackCommand implements Callable<Integer> {
         public void onResult(FrameResult r) {
             if (csv != null) {
                 csv.write(r.pose());
+            }
+            if (layerRows != null) {
+                layerRows.add(r.pose());
             }
             long n = frames.incrementAndGet();
             if (r.pose().tracked()) {

@@ -62,6 +62,30 @@ class TrackCliTest {
     }
 
     @Test
+    void aRecordingIsTrackedIntoAGeoPackageTrackLayer() throws Exception {
+        List<TrackedPose> truth = PoseCsv.read(dir.resolve("still.truth.csv"));
+        for (String name : new String[] {"track.gpkg", "track.geojson"}) {
+            Path layer = dir.resolve(name);
+            CliRun r = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                    avi.toString(), "--out", layer.toString(), "--no-smoothing");
+            assertThat(r.exitCode()).as(r.err()).isZero();
+            assertThat(r.out()).contains("wrote " + layer);
+            List<org.indoorar.gis.track.TrackPoint> points =
+                    org.indoorar.gis.track.TrackLayers.read(layer, org.indoorar.gis.crs.Crs.MTM8);
+            assertThat(points).hasSize(6);
+            for (int i = 0; i < 6; i++) {
+                org.indoorar.gis.track.TrackPoint p = points.get(i);
+                assertThat(p.tracked()).isTrue();
+                assertThat(p.timeMs()).isEqualTo(truth.get(i).timeMs());
+                assertThat(p.markers()).containsExactlyInAnyOrder(3, 7);
+                var t = truth.get(i).pose().position();
+                assertThat(Math.hypot(p.x() - t.x(), p.y() - t.y())).isLessThan(0.01);
+                assertThat(p.z()).isCloseTo(t.z(), org.assertj.core.data.Offset.offset(0.01));
+            }
+        }
+    }
+
+    @Test
     void theTrackingScaleOfAPaperMapScalesTheOffsetFromTheMarkers() throws Exception {
         Path one = dir.resolve("one.csv");
         Path map = dir.resolve("map.csv");
