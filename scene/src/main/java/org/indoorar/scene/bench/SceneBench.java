@@ -26,8 +26,9 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.Consumer;
-import org.indoorar.scene.model.LoadedModel;
-import org.indoorar.scene.model.ModelLoader;
+import org.indoorar.scene.graph.ElementIds;
+import org.indoorar.scene.graph.GlbLoader;
+import org.indoorar.scene.graph.LoadedModel;
 import org.indoorar.scene.vrml.ConversionReport;
 import org.indoorar.scene.vrml.ConvertOptions;
 import org.indoorar.scene.vrml.VrmlException;
@@ -81,9 +82,9 @@ public final class SceneBench {
         System.gc();
         AssetManager assets = new DesktopAssetManager(true);
         t0 = System.nanoTime();
-        LoadedModel model = new ModelLoader(assets).load(glb);
+        LoadedModel model = new GlbLoader(assets).load(glb);
         double load = (System.nanoTime() - t0) / 1e9;
-        Spatial root = model.root();
+        Spatial root = model.spatial();
         root.updateGeometricState();
         System.gc();
         long heapAfterLoad = usedHeap();
@@ -151,7 +152,7 @@ public final class SceneBench {
     /** One random pick: the closest hit's element id, or null. */
     private static String pick(ClosestHit picker, BoundingBox b, Random rnd) {
         CollisionResult c = picker.pick(randomRay(b, rnd));
-        return c == null ? null : ModelLoader.elementIdOf(c.getGeometry());
+        return c == null ? null : ElementIds.of(c.getGeometry());
     }
 
     private record Render(double fps, String renderer) {
@@ -170,10 +171,10 @@ public final class SceneBench {
             @Override
             public void simpleInitApp() {
                 try {
-                    LoadedModel m = new ModelLoader(assetManager).load(glb);
-                    m.root().updateGeometricState(); // standalone, for its bounds
-                    BoundingBox bb = (BoundingBox) m.root().getWorldBound();
-                    rootNode.attachChild(m.root());
+                    LoadedModel m = new GlbLoader(assetManager).load(glb);
+                    m.spatial().updateGeometricState(); // standalone, for its bounds
+                    BoundingBox bb = (BoundingBox) m.spatial().getWorldBound();
+                    rootNode.attachChild(m.spatial());
                     Vector3f c = bb.getCenter();
                     float ext = Math.max(bb.getXExtent(), bb.getZExtent());
                     cam.setFrustumPerspective(60, (float) p.width() / p.height(), 0.5f, 10 * ext + 100);

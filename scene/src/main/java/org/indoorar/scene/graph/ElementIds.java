@@ -18,15 +18,9 @@ public final class ElementIds {
     private ElementIds() {
     }
 
-    /**
-     * The element id set on this Spatial itself, or null. Also reads the key of the bench's
-     * {@link org.indoorar.scene.model.ModelLoader}, so Spatials loaded by either loader pick alike.
-     */
+    /** The element id set on this Spatial itself, or null. */
     public static String own(Spatial s) {
         Object v = s.getUserData(KEY);
-        if (v == null) {
-            v = s.getUserData(org.indoorar.scene.model.ModelLoader.ELEMENT_ID);
-        }
         return v instanceof String str ? str : null;
     }
 

@@ -1,14 +1,15 @@
 package org.indoorar.scene.graph;
 
-import com.jme3.asset.AssetLoadException;
+import com.jme3.asset.AssetInfo;
 import com.jme3.asset.AssetManager;
-import com.jme3.asset.AssetNotFoundException;
-import com.jme3.asset.plugins.FileLocator;
 import com.jme3.scene.Geometry;
 import com.jme3.scene.Spatial;
 import com.jme3.scene.plugins.gltf.GltfModelKey;
 import com.jme3.scene.plugins.gltf.UserDataLoader;
+import java.io.BufferedInputStream;
 import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.indoorar.gltf.GlbFile;
@@ -40,20 +41,27 @@ public final class GlbLoader {
             throw new IOException(file + ": no such file");
         }
         GlbFile summary = GlbFile.read(abs);
-        String folder = abs.getParent().toString();
         GltfModelKey key = new GltfModelKey(abs.getFileName().toString());
         key.setExtrasLoader(new UserDataLoader());
         Spatial root;
-        synchronized (assets) {
-            assets.registerLocator(folder, FileLocator.class);
-            try {
-                root = assets.loadModel(key);
-            } catch (AssetLoadException | AssetNotFoundException e) {
-                throw new IOException(file + ": jME could not load the glTF: " + e.getMessage(), e);
-            } finally {
-                assets.deleteFromCache(key);
-                assets.unregisterLocator(folder, FileLocator.class);
-            }
+        try {
+            // Straight through jME's GLB loader, not the asset manager: its cache would clone the whole
+            // model once more (measured: seconds on a 1,000,000-triangle floor).
+            AssetInfo asset = new AssetInfo(assets, key) {
+                @Override
+                public InputStream openStream() {
+                    try {
+                        return new BufferedInputStream(Files.newInputStream(abs), 1 << 16);
+                    } catch (IOException e) {
+                        throw new UncheckedIOException(e);
+                    }
+                }
+            };
+            root = (Spatial) new com.jme3.scene.plugins.gltf.GlbLoader().load(asset);
+            // Outside the asset cache the loader's scene node still hangs under its own root: detach it.
+            root.removeFromParent();
+        } catch (IOException | RuntimeException e) {
+            throw new IOException(file + ": jME could not load the glTF: " + e.getMessage(), e);
         }
         root.setName(abs.getFileName().toString());
         long[] tris = {0};

@@ -48,8 +48,8 @@ class SceneBenchTest {
         Path glb = dir.resolve("f.glb");
         FloorGenerator.write(wrl, 30);
         org.indoorar.scene.vrml.VrmlToGltf.convert(wrl, glb, org.indoorar.scene.vrml.ConvertOptions.defaults());
-        com.jme3.scene.Spatial root = new org.indoorar.scene.model.ModelLoader(
-                new com.jme3.asset.DesktopAssetManager(true)).load(glb).root();
+        com.jme3.scene.Spatial root = new org.indoorar.scene.graph.GlbLoader(
+                new com.jme3.asset.DesktopAssetManager(true)).load(glb).spatial();
         root.updateGeometricState();
         ClosestHit picker = new ClosestHit(root);
         com.jme3.bounding.BoundingBox b = (com.jme3.bounding.BoundingBox) root.getWorldBound();

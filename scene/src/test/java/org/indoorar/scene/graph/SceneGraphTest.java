@@ -143,12 +143,4 @@ class SceneGraphTest {
         Files.writeString(junk, "not a glb at all");
         assertThatThrownBy(() -> loader.load(junk)).isInstanceOf(IOException.class).hasMessageContaining("junk.glb");
     }
-
-    @Test
-    void elementIdsOfTheOtherLoaderAreReadToo() throws IOException {
-        Path file = TestModels.room(dir, false);
-        Spatial root = new org.indoorar.scene.model.ModelLoader(assets).load(file).root();
-        Spatial wall = geometryOf(root, "W-1");
-        assertThat(ElementIds.of(wall)).isEqualTo("W-1");
-    }
 }
