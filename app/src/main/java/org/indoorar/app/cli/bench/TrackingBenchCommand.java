@@ -13,7 +13,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar bench tracking}: the tracker's stage times, accuracy by distance and still-camera jitter. */
-@Command(name = "tracking", mixinStandardHelpOptions = true,
+@Command(name = "tracking", header = "Time and measure the tracker on synthetic video with exact ground truth.", mixinStandardHelpOptions = true,
         description = {"Benchmark the tracker on synthetic video with exact ground truth",
                 "(60 degree view, 200 mm DICT_4X4_50 markers, blur 0.7 px, noise 3, JPEG 95),",
                 "beside plain OpenCV in the same run: milliseconds per frame of each stage at",

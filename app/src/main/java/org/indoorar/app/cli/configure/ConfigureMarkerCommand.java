@@ -21,7 +21,7 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code indoorar configure marker}: Phases 2 to 4 of the thesis's configuration, from the command line. */
-@Command(name = "marker", mixinStandardHelpOptions = true, sortOptions = false,
+@Command(name = "marker", header = "Add or replace a marker from P1, N, P2, P3 and print how to paste it.", mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Add or replace a marker in a library from the spot picked on a wall (P1, with the wall's",
                 "normal N) and two points P2, P3 on a physical reference edge, P2 at an identifiable spot.",
                 "Prints how to paste it: the angle alpha at P2 and the distance d2 along that line.",

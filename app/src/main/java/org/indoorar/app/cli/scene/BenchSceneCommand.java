@@ -22,7 +22,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar bench scene}: convert, load, pick and render a generated VRML floor. */
-@Command(name = "scene", mixinStandardHelpOptions = true,
+@Command(name = "scene", header = "Convert, load, pick and render a generated 1,000,000-triangle floor.", mixinStandardHelpOptions = true,
         description = {"Generate a VRML floor (named rooms, walls, ducts, pipes), convert it to .glb, load it",
                 "with jME, time random picks and render it offscreen. Prints seconds, triangles per second,",
                 "ms per pick, frames per second (software renderer: relative only) and heap.",

@@ -16,7 +16,7 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar model info FILE.glb}: named nodes, triangle count, bounds. */
-@Command(name = "info", mixinStandardHelpOptions = true,
+@Command(name = "info", header = "Print a .glb's origin, triangle count, bounds and named nodes (element ids).", mixinStandardHelpOptions = true,
         description = {"Print a .glb's origin, triangle count, bounds (site-local and world) and named nodes",
                 "(the element ids), one per line."})
 public final class ModelInfoCommand implements Callable<Integer> {

@@ -16,7 +16,7 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar model place FILE --model-a --model-b --world-a --world-b [--z-up]}. */
-@Command(name = "place", mixinStandardHelpOptions = true,
+@Command(name = "place", header = "Place a CAD model in the world from two diagonal points.", mixinStandardHelpOptions = true,
         description = {"Place a CAD model in the world from two diagonal points known in the model's frame",
                 "and in the world: computes the rotation about the vertical, the uniform scale and the",
                 "translation, and stores them beside the model as FILE.placement."})

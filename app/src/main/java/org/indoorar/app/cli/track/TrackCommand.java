@@ -38,7 +38,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar track}: the user's pose in the world for every frame of a video, an image folder or a camera. */
-@Command(name = "track", mixinStandardHelpOptions = true,
+@Command(name = "track", header = "Track markers in a recording, image folder or live camera: the pose in the world per frame.", mixinStandardHelpOptions = true,
         description = {"Track the markers of a library in a recording, an image folder or a live",
                 "camera and write the camera's pose in the world for every frame as a pose",
                 "CSV (frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers; untracked frames have",

@@ -28,7 +28,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar calibrate}: camera intrinsics from views of a ChArUco board. */
-@Command(name = "calibrate", mixinStandardHelpOptions = true,
+@Command(name = "calibrate", header = "Calibrate a camera from views of a ChArUco board (photos or a live camera).", mixinStandardHelpOptions = true,
         description = {"Calibrate a camera from views of a ChArUco board (photos in a folder,",
                 "or a live camera) and write its intrinsics as an OpenCV FileStorage file",
                 "(.yml or .xml). Prints the board corners found in each view and the RMS",

@@ -27,7 +27,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar synth-video}: a synthetic recording with its exact ground truth. */
-@Command(name = "synth-video", mixinStandardHelpOptions = true,
+@Command(name = "synth-video", header = "Render a synthetic recording of a library's markers with its exact ground truth.", mixinStandardHelpOptions = true,
         description = {"Render a synthetic recording: the markers of a library at their exact",
                 "poses over textured, cluttered walls, with blur, noise and optional lens",
                 "distortion, written as an MJPEG AVI, plus the exact camera pose of every",
