@@ -184,6 +184,9 @@ public final class TrackingPipeline implements AutoCloseable {
             } else if (lastRawPose != null && frame.timeMs() - lastSeenMs <= settings.previousFrameMaxAgeMs()) {
                 p = resolveFromUserPose(p, entry.get(), lastRawPose);
             }
+            if (p.choice() == MarkerPose.Choice.AMBIGUOUS && detections.size() == 1) {
+                p = resolveUpright(p, entry.get());
+            }
             obs.add(new JointPoseEstimator.Observation(entry.get(), d, p));
         }
         long t3 = System.nanoTime();
@@ -232,6 +235,30 @@ public final class TrackingPipeline implements AutoCloseable {
         }
         Pose predicted = Pose.of(marker.cameraFromMarker(lastUser));
         return MarkerPoseEstimator.resolve(pose, predicted, MarkerPose.Choice.LAST_USER_POSE);
+    }
+
+    /**
+     * The last resort for a lone ambiguous marker with no past to go by: the solution under which the
+     * camera is held nearer upright, its image up (camera -y) nearer world up (+H). The mirrored IPPE
+     * solution of an obliquely seen marker turns the camera far from upright (over 100 degrees in the
+     * corridor benchmark), while a person holds a tablet or a helmet camera within a few tens of degrees
+     * of upright. With several markers in view the joint pose decides instead.
+     */
+    static MarkerPose resolveUpright(MarkerPose pose, MarkerEntry marker) {
+        if (pose.alternative() == null || pose.choice() != MarkerPose.Choice.AMBIGUOUS) {
+            return pose;
+        }
+        double a = uprightness(pose.cameraFromMarker(), marker);
+        double b = uprightness(pose.alternative(), marker);
+        return b > a ? pose.swapped(MarkerPose.Choice.UPRIGHT) : pose.because(MarkerPose.Choice.UPRIGHT);
+    }
+
+    /** World height component of the camera's image-up direction for a pose T_CM of the marker. */
+    private static double uprightness(Pose cameraFromMarker, MarkerEntry marker) {
+        org.joml.Matrix3d rWm = marker.worldFromMarker().get3x3(new org.joml.Matrix3d());
+        org.joml.Matrix3d rMc = cameraFromMarker.toMatrix().get3x3(new org.joml.Matrix3d()).transpose();
+        org.joml.Vector3d up = rWm.mul(rMc).transform(new org.joml.Vector3d(0, -1, 0));
+        return up.z;
     }
 
     @Override

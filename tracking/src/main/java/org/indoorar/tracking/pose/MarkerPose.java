@@ -33,6 +33,11 @@ public record MarkerPose(int markerId, Pose cameraFromMarker, double reprojectio
          * user's last pose in the world (T_CM = T_WU^-1 . T_WM).
          */
         LAST_USER_POSE,
+        /**
+         * Both reproject alike and nothing else is known (a lone marker on first sight): the one that
+         * holds the camera nearer upright (image up nearer world up), as a person holds a tablet.
+         */
+        UPRIGHT,
         /** Both reproject alike and nothing else was known: the lower reprojection error, ambiguous. */
         AMBIGUOUS
     }
@@ -48,11 +53,12 @@ public record MarkerPose(int markerId, Pose cameraFromMarker, double reprojectio
     }
 
     /** This pose with the two solutions swapped. */
-    MarkerPose swapped(Choice why) {
+    public MarkerPose swapped(Choice why) {
         return new MarkerPose(markerId, alternative, alternativeErrorPx, cameraFromMarker, reprojectionErrorPx, why);
     }
 
-    MarkerPose because(Choice why) {
+    /** This pose, chosen for the given reason. */
+    public MarkerPose because(Choice why) {
         return new MarkerPose(markerId, cameraFromMarker, reprojectionErrorPx, alternative, alternativeErrorPx, why);
     }
 }

@@ -95,6 +95,35 @@ class TrackingPipelineTest {
         }
     }
 
+    /** A lone ambiguous marker on first sight, nothing to go by: the camera held upright decides. */
+    @Test
+    void aLoneAmbiguousMarkerOnFirstSightTakesTheUprightCamera() {
+        MarkerLibrary all = WorldScenes.wallOf(0.6, 3, 4, 5);
+        int decidedByUpright = 0;
+        for (double angle : new double[] {4, -30, 60}) {
+            Pose cam = WorldScenes.camera(4.5, angle, 0);
+            try (TrackingPipeline p = new TrackingPipeline(all, WorldScenes.VGA,
+                    TrackingPipeline.Settings.DEFAULT.withSmoothing(false))) {
+                SyntheticFrame f = WorldScenes.render(only(all, 4), cam, 0, 0);
+                FrameResult r = p.process(f.frame());
+                f.frame().release();
+                if (!r.pose().tracked()) {
+                    continue; // too oblique to give a pose at all
+                }
+                org.indoorar.tracking.pose.MarkerPose mp = r.fix().markerPoses().get(4);
+                Pose truth = f.marker(4).orElseThrow().cameraFromMarker();
+                assertThat(mp.cameraFromMarker().rotation().angleTo(truth.rotation())).as("angle %s", angle)
+                        .isLessThan(Math.toRadians(10));
+                assertThat(r.pose().pose().position().distance(cam.position())).as("angle %s", angle).isLessThan(0.5);
+                if (mp.alternative() != null && mp.choice() != org.indoorar.tracking.pose.MarkerPose.Choice.REPROJECTION) {
+                    assertThat(mp.choice()).isEqualTo(org.indoorar.tracking.pose.MarkerPose.Choice.UPRIGHT);
+                    decidedByUpright++;
+                }
+            }
+        }
+        assertThat(decidedByUpright).as("views where only uprightness could decide").isPositive();
+    }
+
     private static MarkerLibrary only(MarkerLibrary lib, int... ids) {
         java.util.List<org.indoorar.config.library.MarkerEntry> ms = new java.util.ArrayList<>();
         for (int id : ids) {
