@@ -35,18 +35,33 @@ public record GlbFile(Origin origin, List<String> namedNodes, long triangleCount
      */
     @SuppressWarnings("unchecked")
     public static GlbFile read(Path file) throws IOException {
-        byte[] bytes = Files.readAllBytes(file);
-        ByteBuffer bb = ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN);
-        if (bytes.length < 20 || bb.getInt(0) != 0x46546C67) {
-            throw new IOException(file + ": not a glTF binary (.glb) file: bad magic");
+        // Only the header and the JSON chunk are read: the binary chunk (most of the file) is not needed.
+        byte[] bytes;
+        try (java.nio.channels.FileChannel ch = java.nio.channels.FileChannel.open(file)) {
+            ByteBuffer head = ByteBuffer.allocate(20).order(ByteOrder.LITTLE_ENDIAN);
+            while (head.hasRemaining() && ch.read(head) >= 0) {
+                // fill the 20-byte header
+            }
+            if (head.position() < 20 || head.getInt(0) != 0x46546C67) {
+                throw new IOException(file + ": not a glTF binary (.glb) file: bad magic");
+            }
+            if (head.getInt(4) != 2) {
+                throw new IOException(file + ": glTF binary version " + head.getInt(4) + ", expected 2");
+            }
+            int declared = head.getInt(12);
+            if (head.getInt(16) != 0x4E4F534A || declared < 0 || 20L + declared > ch.size()) {
+                throw new IOException(file + ": first chunk is not a JSON chunk of a valid length");
+            }
+            bytes = new byte[20 + declared];
+            ByteBuffer body = ByteBuffer.wrap(bytes, 20, declared);
+            while (body.hasRemaining() && ch.read(body) >= 0) {
+                // read the JSON chunk
+            }
+            if (body.hasRemaining()) {
+                throw new IOException(file + ": the file ends inside its JSON chunk");
+            }
         }
-        if (bb.getInt(4) != 2) {
-            throw new IOException(file + ": glTF binary version " + bb.getInt(4) + ", expected 2");
-        }
-        int jsonLen = bb.getInt(12);
-        if (bb.getInt(16) != 0x4E4F534A || jsonLen < 0 || 20L + jsonLen > bytes.length) {
-            throw new IOException(file + ": first chunk is not a JSON chunk of a valid length");
-        }
+        int jsonLen = bytes.length - 20;
         Map<String, Object> json;
         try {
             json = (Map<String, Object>) JsonParser.parse(new String(bytes, 20, jsonLen, StandardCharsets.UTF_8));
