@@ -128,13 +128,12 @@ public final class BenchSceneCommand implements Callable<Integer> {
         String load = "";
         double la = java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
         if (la >= 0) {
-            load = String.format(Locale.ROOT, " (load average about %.2f)", la);
+            load = String.format(Locale.ROOT, " Load average when written: %.2f.", la);
         }
         StringBuilder sb = new StringBuilder();
         sb.append("## Scene\n\n");
         sb.append(String.format(Locale.ROOT, "`indoorar bench scene --triangles %d --picks %d --frames %d --size %s`, %s; "
-                + "%d cores available, Java %s, %s %s, max heap %d MB. Measured while other engineers' builds and "
-                + "tests ran on the same cores%s: figures are pessimistic.%s%n%n", triangles, picks, frames, size,
+                + "%d cores available, Java %s, %s %s, max heap %d MB.%s%s%n%n", triangles, picks, frames, size,
                 LocalDate.now(ZoneOffset.UTC), rt.availableProcessors(), System.getProperty("java.version"),
                 System.getProperty("os.name"), System.getProperty("os.arch"), rt.maxMemory() / 1048576, load,
                 note.isBlank() ? "" : " " + note));
