@@ -23,8 +23,9 @@ import org.opencv.objdetect.Dictionary;
 import org.opencv.objdetect.Objdetect;
 
 /**
- * Renders markers at exact poses into a grey image over a textured, cluttered wall, for the tracking
- * benchmark and tests that need a known ground truth: an ideal pinhole camera (the intrinsics'
+ * Renders markers at exact poses into a grey image over a textured, cluttered wall, for the edge-fit
+ * corner test, which was written against it before the synthetic renderer (tracking.synth, which the
+ * benchmark uses) existed: an ideal pinhole camera (the intrinsics'
  * distortion is ignored), each marker with a white margin of a quarter of its side, anti-aliased by
  * 4x4 supersampling, then Gaussian blur, Gaussian noise and a JPEG round trip (as an MJPEG
  * recording would give).
