@@ -23,10 +23,7 @@ import org.indoorar.scene.aug.VideoBackgroundState;
 import org.indoorar.scene.aug.VideoFrame;
 import org.indoorar.scene.graph.Branch;
 import org.indoorar.scene.graph.DisplayStyle;
-import org.indoorar.scene.graph.GlbLoader;
 import org.indoorar.scene.graph.SceneGraph;
-import org.indoorar.scene.graph.SiteFrame;
-import org.indoorar.scene.graph.TestModels;
 import org.indoorar.scene.pick.PickResult;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
@@ -54,12 +51,7 @@ class AugmentedRenderTest {
         r = GlTestSupport.startOrSkip(W, H);
         Path dir = Files.createTempDirectory("scene-aug");
         r.run(() -> {
-            try {
-                scene = new SceneGraph(SiteFrame.of(TestModels.ROOM_ORIGIN), r.app().getAssetManager());
-                scene.load(new GlbLoader(r.app().getAssetManager()), TestModels.room(dir, false));
-            } catch (IOException e) {
-                throw new java.io.UncheckedIOException(e);
-            }
+            scene = GlTestSupport.roomScene(r, dir, false);
             scene.setStyle(Branch.MODEL, DisplayStyle.DEFAULT.withLit(false));
             view = new SceneViewState(scene, true);
             view.setBackground(ColorRGBA.Black);

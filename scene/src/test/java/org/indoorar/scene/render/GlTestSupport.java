@@ -8,6 +8,7 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
+import org.indoorar.scene.graph.TestModels;
 import org.junit.jupiter.api.Assumptions;
 
 /**
@@ -28,6 +29,21 @@ public final class GlTestSupport {
             }
             Assumptions.abort("no OpenGL context (run under xvfb-run): " + e.getMessage());
             return null;
+        }
+    }
+
+    /**
+     * A scene graph with the test room loaded ({@link TestModels#room}), its site frame at the room's
+     * origin. Call on the render thread.
+     */
+    public static org.indoorar.scene.graph.SceneGraph roomScene(OffscreenRenderer r, Path dir, boolean textured) {
+        try {
+            org.indoorar.scene.graph.SceneGraph scene = new org.indoorar.scene.graph.SceneGraph(
+                    org.indoorar.scene.graph.SiteFrame.of(TestModels.ROOM_ORIGIN), r.app().getAssetManager());
+            scene.load(new org.indoorar.scene.graph.GlbLoader(r.app().getAssetManager()), TestModels.room(dir, textured));
+            return scene;
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
         }
     }
 

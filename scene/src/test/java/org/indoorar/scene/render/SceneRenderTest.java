@@ -15,10 +15,7 @@ import org.indoorar.config.geom.Vec3;
 import org.indoorar.scene.graph.Branch;
 import org.indoorar.scene.graph.DisplayMode;
 import org.indoorar.scene.graph.DisplayStyle;
-import org.indoorar.scene.graph.GlbLoader;
 import org.indoorar.scene.graph.SceneGraph;
-import org.indoorar.scene.graph.SiteFrame;
-import org.indoorar.scene.graph.TestModels;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -36,12 +33,7 @@ class SceneRenderTest {
         r = GlTestSupport.startOrSkip(W, H);
         Path dir = Files.createTempDirectory("scene-render");
         r.run(() -> {
-            try {
-                scene = new SceneGraph(SiteFrame.of(TestModels.ROOM_ORIGIN), r.app().getAssetManager());
-                scene.load(new GlbLoader(r.app().getAssetManager()), TestModels.room(dir, true));
-            } catch (IOException e) {
-                throw new java.io.UncheckedIOException(e);
-            }
+            scene = GlTestSupport.roomScene(r, dir, true);
             SceneViewState view = new SceneViewState(scene, false);
             view.setBackground(ColorRGBA.Black);
             r.app().getStateManager().attach(view);
