@@ -11,35 +11,127 @@ import com.jme3.input.controls.KeyTrigger;
 import com.jme3.input.controls.MouseAxisTrigger;
 import com.jme3.input.controls.MouseButtonTrigger;
 import com.jme3.renderer.Camera;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.EnumMap;
+import java.util.HashSet;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
 import java.util.Objects;
+import java.util.Set;
+import java.util.concurrent.atomic.AtomicInteger;
 
 /**
- * Feeds keyboard and mouse input to the current {@link Navigation} each frame: W/S or up/down
- * arrows forward and back, A/D strafe, Q/Z up and down, left/right arrows turn, page up/down
- * pitch, mouse drag with the left button turns and pitches, the wheel zooms (orbit).
- * {@link #setNavigation} switches behaviour at run time. Render thread only.
+ * Feeds keyboard and mouse input to the current {@link Navigation} each frame, through jME input
+ * mappings registered while the state is enabled. The key map is {@link #KEYS}: W/S or the up/down
+ * arrows forward and back, A/D strafe, Q/Z up and down, the left/right arrows turn, page up/down
+ * pitch. A mouse drag with the left button turns ({@link #DRAG_GAIN}: a drag of 1024 pixels turns
+ * as far as a key held for half a second) and pitches; the wheel zooms an orbit ({@link #WHEEL_GAIN}).
+ * What each axis does is the behaviour's: see {@link NavInput} and {@link NavigationKind}.
+ *
+ * <p>Each key has its own mapping, so releasing one of two keys of an action (W and the up arrow)
+ * leaves the action held. Disabling the state deletes its mappings and forgets every key and button
+ * held, so a key released while disabled does not stay down. Mapping names are unique to each
+ * instance ({@link #mappingNames}): replacing one state by another never deletes the new one's
+ * mappings. Switch behaviour at run time with {@link #setNavigation}; it keeps the same mappings
+ * and listener. Render thread only.
  */
 public final class NavigationState extends BaseAppState implements ActionListener, AnalogListener {
 
-    private static final String[] MAPPINGS = {"nav-fwd", "nav-back", "nav-left", "nav-right", "nav-up", "nav-down",
-        "nav-turn-left", "nav-turn-right", "nav-pitch-up", "nav-pitch-down", "nav-drag", "nav-mx+", "nav-mx-",
-        "nav-my+", "nav-my-", "nav-zoom-in", "nav-zoom-out"};
+    /** What a held key does; each is one unit of one {@link NavInput} axis. */
+    public enum KeyAction {
+        /** forward +1 */
+        FORWARD,
+        /** forward -1 */
+        BACK,
+        /** right -1 */
+        LEFT,
+        /** right +1 */
+        RIGHT,
+        /** up +1 */
+        UP,
+        /** up -1 */
+        DOWN,
+        /** yaw +1 */
+        TURN_LEFT,
+        /** yaw -1 */
+        TURN_RIGHT,
+        /** pitch +1 */
+        PITCH_UP,
+        /** pitch -1 */
+        PITCH_DOWN
+    }
+
+    /** The keys ({@link KeyInput} codes) of each action. */
+    public static final Map<KeyAction, List<Integer>> KEYS = keys();
+
+    /**
+     * Mouse drag gain: a drag of {@code d} pixels is a turn input of {@code DRAG_GAIN * d / 1024}
+     * seconds at 1 (jME reports mouse motion as pixels / 1024), so with the default speeds a
+     * 1024-pixel drag turns 45 degrees, whatever the frame rate.
+     */
+    public static final float DRAG_GAIN = 0.5f;
+
+    /**
+     * Wheel gain: a wheel delta of {@code w} (LWJGL 3 reports 120 a notch) is a zoom input of
+     * {@code WHEEL_GAIN * w / 100} seconds at 1; one notch of the default orbit zoom brings the
+     * eye 8 % closer (a factor 2^-0.12).
+     */
+    public static final float WHEEL_GAIN = 0.1f;
+
+    private static final AtomicInteger INSTANCES = new AtomicInteger();
 
     private final Camera cam;
     private Navigation navigation;
     private InputManager input;
+    private final Map<String, KeyAction> keyMappings = new LinkedHashMap<>();
+    private final String drag;
+    private final String mouseXPlus;
+    private final String mouseXMinus;
+    private final String mouseYPlus;
+    private final String mouseYMinus;
+    private final String wheelPlus;
+    private final String wheelMinus;
+    private final List<String> names;
+    private final Set<String> down = new HashSet<>();
     private boolean dragging;
-    private float fwd;
-    private float right;
-    private float up;
     private float yaw;
     private float pitch;
     private float zoom;
-    private final boolean[] held = new boolean[10];
 
     public NavigationState(Camera cam, Navigation navigation) {
         this.cam = Objects.requireNonNull(cam, "cam");
         this.navigation = Objects.requireNonNull(navigation, "navigation");
+        String prefix = "indoorar-nav-" + INSTANCES.incrementAndGet() + "-";
+        KEYS.forEach((action, codes) -> codes.forEach(code ->
+                keyMappings.put(prefix + action.name().toLowerCase(Locale.ROOT) + "-" + code, action)));
+        drag = prefix + "drag";
+        mouseXPlus = prefix + "mouse-x+";
+        mouseXMinus = prefix + "mouse-x-";
+        mouseYPlus = prefix + "mouse-y+";
+        mouseYMinus = prefix + "mouse-y-";
+        wheelPlus = prefix + "wheel+";
+        wheelMinus = prefix + "wheel-";
+        List<String> all = new ArrayList<>(keyMappings.keySet());
+        all.addAll(List.of(drag, mouseXPlus, mouseXMinus, mouseYPlus, mouseYMinus, wheelPlus, wheelMinus));
+        names = Collections.unmodifiableList(all);
+    }
+
+    private static Map<KeyAction, List<Integer>> keys() {
+        Map<KeyAction, List<Integer>> m = new EnumMap<>(KeyAction.class);
+        m.put(KeyAction.FORWARD, List.of(KeyInput.KEY_W, KeyInput.KEY_UP));
+        m.put(KeyAction.BACK, List.of(KeyInput.KEY_S, KeyInput.KEY_DOWN));
+        m.put(KeyAction.LEFT, List.of(KeyInput.KEY_A));
+        m.put(KeyAction.RIGHT, List.of(KeyInput.KEY_D));
+        m.put(KeyAction.UP, List.of(KeyInput.KEY_Q));
+        m.put(KeyAction.DOWN, List.of(KeyInput.KEY_Z));
+        m.put(KeyAction.TURN_LEFT, List.of(KeyInput.KEY_LEFT));
+        m.put(KeyAction.TURN_RIGHT, List.of(KeyInput.KEY_RIGHT));
+        m.put(KeyAction.PITCH_UP, List.of(KeyInput.KEY_PGUP));
+        m.put(KeyAction.PITCH_DOWN, List.of(KeyInput.KEY_PGDN));
+        return Collections.unmodifiableMap(m);
     }
 
     /** The behaviour in use. */
@@ -47,9 +139,14 @@ public final class NavigationState extends BaseAppState implements ActionListene
         return navigation;
     }
 
-    /** Switches to another behaviour. */
+    /** Switches to another behaviour (the mappings stay as they are). */
     public void setNavigation(Navigation n) {
         navigation = Objects.requireNonNull(n, "navigation");
+    }
+
+    /** The names of the input mappings this state registers while enabled (unique to this instance). */
+    public List<String> mappingNames() {
+        return names;
     }
 
     @Override
@@ -66,57 +163,48 @@ public final class NavigationState extends BaseAppState implements ActionListene
         if (input == null) {
             return;
         }
-        input.addMapping("nav-fwd", new KeyTrigger(KeyInput.KEY_W), new KeyTrigger(KeyInput.KEY_UP));
-        input.addMapping("nav-back", new KeyTrigger(KeyInput.KEY_S), new KeyTrigger(KeyInput.KEY_DOWN));
-        input.addMapping("nav-left", new KeyTrigger(KeyInput.KEY_A));
-        input.addMapping("nav-right", new KeyTrigger(KeyInput.KEY_D));
-        input.addMapping("nav-up", new KeyTrigger(KeyInput.KEY_Q));
-        input.addMapping("nav-down", new KeyTrigger(KeyInput.KEY_Z));
-        input.addMapping("nav-turn-left", new KeyTrigger(KeyInput.KEY_LEFT));
-        input.addMapping("nav-turn-right", new KeyTrigger(KeyInput.KEY_RIGHT));
-        input.addMapping("nav-pitch-up", new KeyTrigger(KeyInput.KEY_PGUP));
-        input.addMapping("nav-pitch-down", new KeyTrigger(KeyInput.KEY_PGDN));
-        input.addMapping("nav-drag", new MouseButtonTrigger(MouseInput.BUTTON_LEFT));
-        input.addMapping("nav-mx+", new MouseAxisTrigger(MouseInput.AXIS_X, false));
-        input.addMapping("nav-mx-", new MouseAxisTrigger(MouseInput.AXIS_X, true));
-        input.addMapping("nav-my+", new MouseAxisTrigger(MouseInput.AXIS_Y, false));
-        input.addMapping("nav-my-", new MouseAxisTrigger(MouseInput.AXIS_Y, true));
-        input.addMapping("nav-zoom-in", new MouseAxisTrigger(MouseInput.AXIS_WHEEL, false));
-        input.addMapping("nav-zoom-out", new MouseAxisTrigger(MouseInput.AXIS_WHEEL, true));
-        input.addListener(this, MAPPINGS);
+        keyMappings.forEach((name, action) -> input.addMapping(name, new KeyTrigger(code(name))));
+        input.addMapping(drag, new MouseButtonTrigger(MouseInput.BUTTON_LEFT));
+        input.addMapping(mouseXPlus, new MouseAxisTrigger(MouseInput.AXIS_X, false));
+        input.addMapping(mouseXMinus, new MouseAxisTrigger(MouseInput.AXIS_X, true));
+        input.addMapping(mouseYPlus, new MouseAxisTrigger(MouseInput.AXIS_Y, false));
+        input.addMapping(mouseYMinus, new MouseAxisTrigger(MouseInput.AXIS_Y, true));
+        input.addMapping(wheelPlus, new MouseAxisTrigger(MouseInput.AXIS_WHEEL, false));
+        input.addMapping(wheelMinus, new MouseAxisTrigger(MouseInput.AXIS_WHEEL, true));
+        input.addListener(this, names.toArray(String[]::new));
+    }
+
+    private static int code(String keyMapping) {
+        return Integer.parseInt(keyMapping.substring(keyMapping.lastIndexOf('-') + 1));
     }
 
     @Override
     protected void onDisable() {
-        if (input == null) {
-            return;
-        }
-        input.removeListener(this);
-        for (String m : MAPPINGS) {
-            if (input.hasMapping(m)) {
-                input.deleteMapping(m);
+        if (input != null) {
+            input.removeListener(this);
+            for (String m : names) {
+                if (input.hasMapping(m)) {
+                    input.deleteMapping(m);
+                }
             }
         }
+        // Releases that happen while disabled never arrive: forget what is held.
+        down.clear();
+        dragging = false;
+        yaw = 0;
+        pitch = 0;
+        zoom = 0;
     }
 
     @Override
     public void onAction(String name, boolean pressed, float tpf) {
-        int i = switch (name) {
-            case "nav-fwd" -> 0;
-            case "nav-back" -> 1;
-            case "nav-left" -> 2;
-            case "nav-right" -> 3;
-            case "nav-up" -> 4;
-            case "nav-down" -> 5;
-            case "nav-turn-left" -> 6;
-            case "nav-turn-right" -> 7;
-            case "nav-pitch-up" -> 8;
-            case "nav-pitch-down" -> 9;
-            default -> -1;
-        };
-        if (i >= 0) {
-            held[i] = pressed;
-        } else if (name.equals("nav-drag")) {
+        if (keyMappings.containsKey(name)) {
+            if (pressed) {
+                down.add(name);
+            } else {
+                down.remove(name);
+            }
+        } else if (name.equals(drag)) {
             dragging = pressed;
         }
     }
@@ -124,27 +212,36 @@ public final class NavigationState extends BaseAppState implements ActionListene
     @Override
     public void onAnalog(String name, float value, float tpf) {
         float s = tpf > 0 ? value / tpf : 0; // per-second rate from this frame's delta
-        switch (name) {
-            case "nav-mx+" -> yaw -= dragging ? s * 0.5f : 0;
-            case "nav-mx-" -> yaw += dragging ? s * 0.5f : 0;
-            case "nav-my+" -> pitch += dragging ? s * 0.5f : 0;
-            case "nav-my-" -> pitch -= dragging ? s * 0.5f : 0;
-            case "nav-zoom-in" -> zoom += s * 0.1f;
-            case "nav-zoom-out" -> zoom -= s * 0.1f;
-            default -> {
-            }
+        float turn = dragging ? s * DRAG_GAIN : 0;
+        if (name.equals(mouseXPlus)) {
+            yaw -= turn;
+        } else if (name.equals(mouseXMinus)) {
+            yaw += turn;
+        } else if (name.equals(mouseYPlus)) {
+            pitch += turn;
+        } else if (name.equals(mouseYMinus)) {
+            pitch -= turn;
+        } else if (name.equals(wheelPlus)) {
+            zoom += s * WHEEL_GAIN;
+        } else if (name.equals(wheelMinus)) {
+            zoom -= s * WHEEL_GAIN;
         }
     }
 
     /** Applies one frame of input: the keys held plus the mouse motion since the last frame. */
     @Override
     public void update(float tpf) {
-        fwd = axis(0, 1);
-        right = axis(3, 2);
-        up = axis(4, 5);
-        float keyYaw = axis(6, 7);
-        float keyPitch = axis(8, 9);
-        NavInput in = new NavInput(fwd, right, up, yaw + keyYaw, pitch + keyPitch, zoom);
+        boolean[] held = new boolean[KeyAction.values().length];
+        for (String m : down) {
+            held[keyMappings.get(m).ordinal()] = true;
+        }
+        NavInput in = new NavInput(
+                axis(held, KeyAction.FORWARD, KeyAction.BACK),
+                axis(held, KeyAction.RIGHT, KeyAction.LEFT),
+                axis(held, KeyAction.UP, KeyAction.DOWN),
+                yaw + axis(held, KeyAction.TURN_LEFT, KeyAction.TURN_RIGHT),
+                pitch + axis(held, KeyAction.PITCH_UP, KeyAction.PITCH_DOWN),
+                zoom);
         yaw = 0;
         pitch = 0;
         zoom = 0;
@@ -158,7 +255,7 @@ public final class NavigationState extends BaseAppState implements ActionListene
         navigation.apply(cam, in, tpf);
     }
 
-    private float axis(int plus, int minus) {
-        return (held[plus] ? 1f : 0f) - (held[minus] ? 1f : 0f);
+    private static float axis(boolean[] held, KeyAction plus, KeyAction minus) {
+        return (held[plus.ordinal()] ? 1f : 0f) - (held[minus.ordinal()] ? 1f : 0f);
     }
 }

@@ -6,7 +6,9 @@ import com.jme3.math.Vector3f;
 import com.jme3.renderer.Camera;
 
 /**
- * The factory of navigation behaviours, and the behaviours themselves.
+ * The factory of navigation behaviours, and the behaviours themselves. A behaviour leaves the
+ * camera exactly as it is when every axis it uses is zero (a fly camera given only a zoom keeps its
+ * roll; a drive camera given only up or pitch is not levelled).
  */
 public final class Navigations {
 
@@ -69,6 +71,9 @@ public final class Navigations {
 
         @Override
         public void apply(Camera cam, NavInput in, float tpf) {
+            if (in.isIdle()) {
+                return;
+            }
             Vector3f offset = cam.getLocation().subtract(centre);
             float dist = Math.max(1e-3f, offset.length());
             Vector3f view = offset.negate();
@@ -101,6 +106,9 @@ public final class Navigations {
 
         @Override
         public void apply(Camera cam, NavInput in, float tpf) {
+            if (in.forward() == 0 && in.right() == 0 && in.up() == 0 && in.yaw() == 0 && in.pitch() == 0) {
+                return; // zoom is not flying: the camera keeps its pose, roll and all
+            }
             Vector3f d = cam.getDirection();
             float yaw = yawOf(d) + in.yaw() * speeds.radiansPerSecond() * tpf;
             float pitch = FastMath.clamp(pitchOf(d) + in.pitch() * speeds.radiansPerSecond() * tpf, -MAX_PITCH, MAX_PITCH);
@@ -127,6 +135,9 @@ public final class Navigations {
 
         @Override
         public void apply(Camera cam, NavInput in, float tpf) {
+            if (in.forward() == 0 && in.right() == 0 && in.yaw() == 0) {
+                return; // up, pitch and zoom are not driving: the camera keeps its pose
+            }
             float yaw = yawOf(cam.getDirection()) + in.yaw() * speeds.radiansPerSecond() * tpf;
             look(cam, yaw, 0);
             float step = speeds.metresPerSecond() * tpf;
