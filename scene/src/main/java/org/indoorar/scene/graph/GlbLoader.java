@@ -3,6 +3,7 @@ package org.indoorar.scene.graph;
 import com.jme3.asset.AssetInfo;
 import com.jme3.asset.AssetManager;
 import com.jme3.scene.Geometry;
+import com.jme3.scene.Node;
 import com.jme3.scene.Spatial;
 import com.jme3.scene.plugins.gltf.GltfModelKey;
 import com.jme3.scene.plugins.gltf.UserDataLoader;
@@ -12,16 +13,31 @@ import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import org.indoorar.gltf.GlbFile;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
 
 /**
- * Loads .glb files (those the VRML converter or the GIS extruder writes) with jME's GltfLoader,
- * reads their {@code indoorar:origin} in double precision and tags every Spatial made from a named
- * glTF node with its element id ({@link ElementIds}).
+ * Loads .glb files (those the VRML converter or the GIS extruder writes, and others), reads their
+ * {@code indoorar:origin} in double precision and tags every Spatial made from a named glTF node
+ * with its element id ({@link ElementIds}).
+ *
+ * <p>Files within the subset IndoorAR writes are read by {@link GlbSceneReader} straight into jME
+ * meshes (shared meshes and materials stay shared; Phong materials, see there); any other .glb
+ * (skins, animations, external buffers, unknown required extensions, ...) goes through jME's own
+ * glTF loader. {@link LoadedModel#reader()} says which one read it.
  *
  * <p>Call on any thread; the returned Spatial is detached, so attach it on the render thread.
  */
 public final class GlbLoader {
+
+    private static final Logger LOG = LoggerFactory.getLogger(GlbLoader.class);
+
+    /** {@link LoadedModel#reader()} of a file read by IndoorAR's own reader. */
+    public static final String OWN_READER = "IndoorAR glTF reader";
+    /** {@link LoadedModel#reader()} of a file read by jME's glTF loader. */
+    public static final String JME_READER = "jME glTF loader";
 
     private final AssetManager assets;
 
@@ -36,11 +52,38 @@ public final class GlbLoader {
      * @throws IOException when the file is missing or is not a valid .glb (the message names the file)
      */
     public LoadedModel load(Path file) throws IOException {
+        return load(file, true);
+    }
+
+    /** Loads with IndoorAR's reader when {@code own} and the file allows, else with jME's (tests compare the two). */
+    LoadedModel load(Path file, boolean own) throws IOException {
         Path abs = file.toAbsolutePath().normalize();
         if (!Files.isRegularFile(abs)) {
             throw new IOException(file + ": no such file");
         }
         GlbFile summary = GlbFile.read(abs);
+        if (own) {
+            try {
+                GlbSceneReader.Result r = new GlbSceneReader(assets, abs, summary.json()).read();
+                Node root = r.root();
+                return new LoadedModel(abs, root, summary.origin(), r.elementIds(), r.triangles(), r.viewpoints(),
+                        OWN_READER);
+            } catch (GlbSceneReader.Unsupported u) {
+                LOG.info("{}: {}: loading it with jME's glTF loader", abs.getFileName(), u.getMessage());
+            }
+        }
+        Spatial root = loadWithJme(abs, file);
+        long[] tris = {0};
+        root.depthFirstTraversal(s -> {
+            if (s instanceof Geometry g) {
+                tris[0] += g.getMesh().getTriangleCount();
+            }
+        });
+        return new LoadedModel(abs, root, summary.origin(), ElementIds.tag(root, summary.namedNodes()), tris[0],
+                List.of(), JME_READER);
+    }
+
+    private Spatial loadWithJme(Path abs, Path file) throws IOException {
         GltfModelKey key = new GltfModelKey(abs.getFileName().toString());
         key.setExtrasLoader(new UserDataLoader());
         Spatial root;
@@ -64,12 +107,6 @@ public final class GlbLoader {
             throw new IOException(file + ": jME could not load the glTF: " + e.getMessage(), e);
         }
         root.setName(abs.getFileName().toString());
-        long[] tris = {0};
-        root.depthFirstTraversal(s -> {
-            if (s instanceof Geometry g) {
-                tris[0] += g.getMesh().getTriangleCount();
-            }
-        });
-        return new LoadedModel(abs, root, summary.origin(), ElementIds.tag(root, summary.namedNodes()), tris[0]);
+        return root;
     }
 }

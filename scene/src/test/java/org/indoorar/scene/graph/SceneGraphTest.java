@@ -102,7 +102,7 @@ class SceneGraphTest {
         sg.setStyle(Branch.MODEL, DisplayStyle.DEFAULT.withTransparency(0.75));
         assertThat(wall.getMesh()).isSameAs(authoredMesh);
         assertThat(wall.getMaterial().getAdditionalRenderState().isWireframe()).isFalse();
-        ColorRGBA c = (ColorRGBA) wall.getMaterial().getParam("BaseColor").getValue();
+        ColorRGBA c = BranchStyler.baseColor(wall.getMaterial());
         assertThat(c.a).isCloseTo(0.25f, within(1e-6f));
         assertThat(c.r).isCloseTo(1f, within(1e-6f));
         assertThat(wall.getMaterial().getAdditionalRenderState().getBlendMode()).isEqualTo(BlendMode.Alpha);
@@ -118,7 +118,7 @@ class SceneGraphTest {
 
         sg.setStyle(Branch.MODEL, DisplayStyle.DEFAULT);
         assertThat(wall.getQueueBucket()).isEqualTo(authoredBucket);
-        assertThat(((ColorRGBA) wall.getMaterial().getParam("BaseColor").getValue()).a).isEqualTo(1f);
+        assertThat(BranchStyler.baseColor(wall.getMaterial()).a).isEqualTo(1f);
         assertThatThrownBy(() -> DisplayStyle.DEFAULT.withTransparency(1.5)).isInstanceOf(IllegalArgumentException.class);
     }
 
