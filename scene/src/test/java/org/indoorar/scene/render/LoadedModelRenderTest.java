@@ -1,0 +1,149 @@
+package org.indoorar.scene.render;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.indoorar.scene.render.GlTestSupport.rgb;
+import static org.indoorar.scene.render.GlTestSupport.save;
+
+import com.jme3.math.ColorRGBA;
+import com.jme3.math.Vector3f;
+import java.awt.Color;
+import java.awt.Graphics2D;
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import javax.imageio.ImageIO;
+import org.indoorar.gltf.GltfBuilder;
+import org.indoorar.gltf.Material;
+import org.indoorar.gltf.Mesh;
+import org.indoorar.gltf.Node;
+import org.indoorar.gltf.Origin;
+import org.indoorar.gltf.Primitive;
+import org.indoorar.gltf.Texture;
+import org.indoorar.scene.graph.Branch;
+import org.indoorar.scene.graph.DisplayStyle;
+import org.indoorar.scene.graph.GlbLoader;
+import org.indoorar.scene.graph.SceneGraph;
+import org.indoorar.scene.graph.SiteFrame;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+
+/** Models read by the own .glb reader, rendered: textures the right way up, faces lit by the ambient light. */
+class LoadedModelRenderTest {
+
+    private static final int W = 120;
+    private static final int H = 120;
+    private static final Origin ORIGIN = new Origin(300_000, 5_000_000, 40, "EPSG:32188");
+    private static OffscreenRenderer r;
+    private static Path dir;
+
+    @BeforeAll
+    static void start() throws IOException {
+        r = GlTestSupport.startOrSkip(W, H);
+        dir = Files.createTempDirectory("loaded-model-render");
+    }
+
+    @AfterAll
+    static void stop() {
+        if (r != null) {
+            r.close();
+        }
+    }
+
+    /** A 64x64 PNG: top-left red, top-right green, bottom-left blue, bottom-right white. */
+    private static byte[] quadrants() {
+        BufferedImage img = new BufferedImage(64, 64, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = img.createGraphics();
+        g.setColor(Color.RED);
+        g.fillRect(0, 0, 32, 32);
+        g.setColor(Color.GREEN);
+        g.fillRect(32, 0, 32, 32);
+        g.setColor(Color.BLUE);
+        g.fillRect(0, 32, 32, 32);
+        g.setColor(Color.WHITE);
+        g.fillRect(32, 32, 32, 32);
+        g.dispose();
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        try {
+            ImageIO.write(img, "png", out);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        return out.toByteArray();
+    }
+
+    /** Renders one .glb seen from (0, 0, 3) looking down -Z (glTF and jME axes agree at the origin). */
+    private static BufferedImage render(Path glb, DisplayStyle style, Vector3f eye, Vector3f look, String name) {
+        r.run(() -> {
+            SceneViewState old = r.app().getStateManager().getState(SceneViewState.class);
+            if (old != null) {
+                r.app().getStateManager().detach(old);
+            }
+        });
+        r.run(() -> {
+            try {
+                SceneGraph scene = new SceneGraph(SiteFrame.of(ORIGIN), r.app().getAssetManager());
+                scene.load(new GlbLoader(r.app().getAssetManager()), glb);
+                scene.setStyle(Branch.MODEL, style);
+                SceneViewState view = new SceneViewState(scene, false);
+                view.setBackground(ColorRGBA.Black);
+                r.app().getStateManager().attach(view);
+                r.app().getCamera().setFrustumPerspective(50, W / (float) H, 0.05f, 100);
+                r.app().getCamera().setLocation(eye);
+                r.app().getCamera().lookAtDirection(look, Vector3f.UNIT_Y.equals(look) ? Vector3f.UNIT_Z : Vector3f.UNIT_Y);
+            } catch (IOException e) {
+                throw new UncheckedIOException(e);
+            }
+        });
+        r.capture(); // one frame for the new state to attach
+        BufferedImage img = r.capture();
+        save(img, name);
+        return img;
+    }
+
+    @Test
+    void textureCoordinateZeroZeroIsTheImagesTopLeft() throws IOException {
+        GltfBuilder b = new GltfBuilder().origin(ORIGIN);
+        int mat = b.addMaterial(Material.opaque("poster", 1, 1, 1).withTexture(Texture.of(quadrants(), "image/png")));
+        float[] pos = {-1, 1, 0, 1, 1, 0, 1, -1, 0, -1, -1, 0};
+        float[] nrm = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+        float[] uv = {0, 0, 1, 0, 1, 1, 0, 1};
+        Primitive p = new Primitive(org.indoorar.gltf.PrimitiveMode.TRIANGLES, pos, nrm, uv, null,
+                new int[] {0, 3, 2, 0, 2, 1}, mat);
+        b.addNode(Node.ofMesh("Poster", b.addMesh(Mesh.of("poster", p))));
+        Path glb = dir.resolve("poster.glb");
+        b.write(glb);
+
+        BufferedImage img = render(glb, DisplayStyle.DEFAULT.withLit(false), new Vector3f(0, 0, 3),
+                new Vector3f(0, 0, -1), "texture-quadrants");
+        int q = W / 4;
+        assertThat(rgb(img, q, q)).containsExactly(255, 0, 0);          // top-left of the screen: red
+        assertThat(rgb(img, W - q, q)).containsExactly(0, 255, 0);      // top-right: green
+        assertThat(rgb(img, q, H - q)).containsExactly(0, 0, 255);      // bottom-left: blue
+        assertThat(rgb(img, W - q, H - q)).containsExactly(255, 255, 255);
+    }
+
+    @Test
+    void aCeilingFacingAwayFromEveryLightStillShowsItsColour() throws IOException {
+        // The scene's sun and fill both shine downwards: a ceiling seen from below gets only the ambient
+        // light. (jME's PBR material ignores ambient light: this ceiling used to render black.)
+        GltfBuilder b = new GltfBuilder().origin(ORIGIN);
+        int red = b.addMaterial(Material.opaque("ceiling", 0.9f, 0.1f, 0.1f));
+        float[] pos = {-5, 3, -5, 5, 3, -5, 5, 3, 5, -5, 3, 5};
+        float[] nrm = {0, -1, 0, 0, -1, 0, 0, -1, 0, 0, -1, 0};
+        b.addNode(Node.ofMesh("Ceiling", b.addMesh(Mesh.of("ceiling",
+                Primitive.triangles(pos, nrm, new int[] {0, 1, 2, 0, 2, 3}, red)))));
+        Path glb = dir.resolve("ceiling.glb");
+        b.write(glb);
+
+        BufferedImage img = render(glb, DisplayStyle.DEFAULT, new Vector3f(0, 1.6f, 0), new Vector3f(0, 1, 0),
+                "ceiling-ambient");
+        int[] c = rgb(img, W / 2, H / 2);
+        assertThat(c[0]).as("red of " + List.of(c[0], c[1], c[2])).isGreaterThan(40);
+        assertThat(c[0]).isGreaterThan(3 * c[1]).isGreaterThan(3 * c[2]);
+    }
+}
