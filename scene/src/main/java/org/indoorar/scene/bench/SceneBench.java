@@ -51,11 +51,13 @@ public final class SceneBench {
      * @param height       offscreen height
      * @param seed         random seed of the picks
      * @param screenshot   PNG file to save the last rendered frame to, or null
+     * @param compareJme   also time jME's own glTF loader on the same file
      */
-    public record Params(long triangles, int picks, int frames, int width, int height, long seed, Path screenshot) {
-        /** The benchmark: 1,000,000 triangles, 1,000 picks, 1280 x 720. */
+    public record Params(long triangles, int picks, int frames, int width, int height, long seed, Path screenshot,
+                         boolean compareJme) {
+        /** The benchmark: 1,000,000 triangles, 1,000 picks, 1280 x 720, with jME's loader compared. */
         public static Params standard() {
-            return new Params(1_000_000, 1000, 100, 1280, 720, 1, null);
+            return new Params(1_000_000, 1000, 100, 1280, 720, 1, null, true);
         }
     }
 
@@ -84,6 +86,7 @@ public final class SceneBench {
         t0 = System.nanoTime();
         LoadedModel model = new GlbLoader(assets).load(glb);
         double load = (System.nanoTime() - t0) / 1e9;
+        String reader = model.reader();
         Spatial root = model.spatial();
         root.updateGeometricState();
         System.gc();
@@ -134,7 +137,19 @@ public final class SceneBench {
             fps = r.fps;
             renderer = r.renderer;
         }
+        double jmeLoad = Double.NaN;
+        if (p.compareJme()) {
+            progress.accept("loading " + glb.getFileName() + " again with jME's glTF loader, for comparison");
+            model = null;
+            root = null;
+            picker = null;
+            System.gc();
+            t0 = System.nanoTime();
+            new GlbLoader(assets).loadWithJme(glb);
+            jmeLoad = (System.nanoTime() - t0) / 1e9;
+        }
         return new SceneBenchResult(rooms, report.triangles(), Files.size(wrl), Files.size(glb), convert, load,
+                reader, jmeLoad,
                 p.picks(), hits, firstPick, median, p95, naiveMedian, p.width(), p.height(), fps, renderer, peakHeap(), heapAfterLoad);
     }
 

@@ -8,7 +8,9 @@ package org.indoorar.scene.bench;
  * @param vrmlBytes      size of the generated VRML file
  * @param glbBytes       size of the written .glb
  * @param convertSeconds parse + convert + write
- * @param loadSeconds    loading the .glb with jME's glTF loader
+ * @param loadSeconds    loading the .glb with {@link org.indoorar.scene.graph.GlbLoader}
+ * @param loader         which reader loaded it ({@link org.indoorar.scene.graph.LoadedModel#reader()})
+ * @param jmeLoadSeconds loading the same file with jME's own glTF loader, for comparison (NaN when skipped)
  * @param picks          random picks timed
  * @param pickHits       picks that hit an element
  * @param firstPickMs    the first pick with the picker's set-up (jME builds collision trees lazily)
@@ -23,7 +25,7 @@ package org.indoorar.scene.bench;
  * @param heapAfterLoadBytes heap in use after loading (after a GC)
  */
 public record SceneBenchResult(int rooms, long triangles, long vrmlBytes, long glbBytes, double convertSeconds,
-                               double loadSeconds, int picks, int pickHits, double firstPickMs, double pickMedianMs,
+                               double loadSeconds, String loader, double jmeLoadSeconds, int picks, int pickHits, double firstPickMs, double pickMedianMs,
                                double pickP95Ms, double nodeCollideMedianMs, int renderWidth, int renderHeight, double framesPerSecond,
                                String renderer, long heapPeakBytes, long heapAfterLoadBytes) {
 

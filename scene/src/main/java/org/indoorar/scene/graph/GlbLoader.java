@@ -55,7 +55,12 @@ public final class GlbLoader {
         return load(file, true);
     }
 
-    /** Loads with IndoorAR's reader when {@code own} and the file allows, else with jME's (tests compare the two). */
+    /** Loads with jME's own glTF loader whatever the file holds (to compare the two readers). */
+    public LoadedModel loadWithJme(Path file) throws IOException {
+        return load(file, false);
+    }
+
+    /** Loads with IndoorAR's reader when {@code own} and the file allows, else with jME's. */
     LoadedModel load(Path file, boolean own) throws IOException {
         Path abs = file.toAbsolutePath().normalize();
         if (!Files.isRegularFile(abs)) {

@@ -16,7 +16,7 @@ class SceneBenchTest {
     @Test
     void smallRunConvertsLoadsPicksAndRenders() throws Exception {
         SceneBenchResult r = SceneBench.run(dir, new SceneBench.Params(20_000, 200, 5, 640, 360, 7,
-                Path.of("target", "scene-bench-small.png").toAbsolutePath()), s -> { });
+                Path.of("target", "scene-bench-small.png").toAbsolutePath(), true), s -> { });
         assertThat(r.rooms()).isEqualTo(40);
         assertThat(r.triangles()).isEqualTo(40L * FloorGenerator.TRIANGLES_PER_ROOM);
         GlbFile info = GlbFile.read(dir.resolve("bench-floor.glb"));

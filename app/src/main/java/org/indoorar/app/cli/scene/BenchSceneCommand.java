@@ -23,9 +23,10 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar bench scene}: convert, load, pick and render a generated VRML floor. */
 @Command(name = "scene", header = "Convert, load, pick and render a generated 1,000,000-triangle floor.", mixinStandardHelpOptions = true,
-        description = {"Generate a VRML floor (named rooms, walls, ducts, pipes), convert it to .glb, load it",
-                "with jME, time random picks and render it offscreen. Prints seconds, triangles per second,",
-                "ms per pick, frames per second (software renderer: relative only) and heap.",
+        description = {"Generate a VRML floor (named rooms, walls, ducts, pipes), convert it to .glb, load it "
+                + "into jME (and, for comparison, with jME's own glTF loader), time random picks and render it "
+                + "offscreen. Prints seconds, triangles per second, ms per pick, frames per second (software "
+                + "renderer: relative only) and heap.",
                 "With --write, also replaces the \"Scene\" section of a benchmarks markdown file."})
 public final class BenchSceneCommand implements Callable<Integer> {
 
@@ -51,6 +52,9 @@ public final class BenchSceneCommand implements Callable<Integer> {
 
     @Option(names = "--write", paramLabel = "MD", description = "Markdown file whose \"## Scene\" section receives the figures")
     Path markdown;
+
+    @Option(names = "--no-jme-load", description = "Do not time jME's own glTF loader on the same file for comparison")
+    boolean noJme;
 
     @Option(names = "--note", paramLabel = "TEXT", defaultValue = "", description = "A note for the markdown section")
     String note;
@@ -78,7 +82,7 @@ public final class BenchSceneCommand implements Callable<Integer> {
         SceneBenchResult r;
         try {
             r = SceneBench.run(dir, new SceneBench.Params(triangles, picks, frames, w, h, 1,
-                    screenshot == null ? null : screenshot.toAbsolutePath()), s -> {
+                    screenshot == null ? null : screenshot.toAbsolutePath(), !noJme), s -> {
                         err.println(s);
                         err.flush();
                     });
@@ -106,7 +110,10 @@ public final class BenchSceneCommand implements Callable<Integer> {
                 r.triangles(), r.vrmlBytes() / 1e6, r.glbBytes() / 1e6));
         sb.append(String.format(Locale.ROOT, "convert:   %7.2f s  (%.0f triangles/s; goal <= 10 s)%n", r.convertSeconds(),
                 r.trianglesPerSecond()));
-        sb.append(String.format(Locale.ROOT, "load:      %7.2f s  (jME glTF loader; goal <= 3 s)%n", r.loadSeconds()));
+        sb.append(String.format(Locale.ROOT, "load:      %7.2f s  (%s; goal <= 3 s)%n", r.loadSeconds(), r.loader()));
+        if (!Double.isNaN(r.jmeLoadSeconds())) {
+            sb.append(String.format(Locale.ROOT, "           jME's own glTF loader on the same file: %.2f s%n", r.jmeLoadSeconds()));
+        }
         sb.append(String.format(Locale.ROOT, "pick:      median %.3f ms, 95th percentile %.3f ms, first %.1f ms "
                 + "(set-up; collision trees built lazily); %d of %d hit an element (goal median <= 2 ms)%n",
                 r.pickMedianMs(), r.pickP95Ms(), r.firstPickMs(), r.pickHits(), r.picks()));
