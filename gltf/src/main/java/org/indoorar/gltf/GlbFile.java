@@ -6,8 +6,10 @@ import java.nio.ByteOrder;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Collections;
+import java.util.Deque;
 import java.util.List;
 import java.util.Map;
 
@@ -23,6 +25,7 @@ import java.util.Map;
  * @param min        site-local minimum x, y, z (metres), or null when there is no geometry
  * @param max        site-local maximum x, y, z (metres), or null when there is no geometry
  * @param json       the parsed JSON document
+ * @see #cameras()
  */
 public record GlbFile(Origin origin, List<String> namedNodes, long triangleCount, double[] min,
                       double[] max, Map<String, Object> json) {
@@ -73,6 +76,119 @@ public record GlbFile(Origin origin, List<String> namedNodes, long triangleCount
         } catch (RuntimeException e) {
             throw new IOException(file + ": inconsistent glTF: " + e, e);
         }
+    }
+
+    /**
+     * A node of the default scene that carries a perspective camera, with its place in the site
+     * frame. The camera looks down the node's -z with +y up.
+     *
+     * @param name        the node's name, or null
+     * @param camera      the index in the {@code cameras} array
+     * @param yfov        vertical field of view, radians
+     * @param znear       near plane, metres
+     * @param zfar        far plane, metres, or 0 for infinite
+     * @param aspectRatio width over height, or 0 when the camera leaves it to the viewport
+     * @param position    site-local x, y, z of the camera (through every parent's transform)
+     * @param rotation    unit quaternion x, y, z, w turning the camera's frame into the site frame
+     */
+    public record CameraNode(String name, int camera, double yfov, double znear, double zfar, double aspectRatio,
+                             double[] position, double[] rotation) {
+    }
+
+    /**
+     * The camera nodes of the default scene, depth first (empty when there are none).
+     *
+     * @throws IllegalStateException when a node names a camera that does not exist or is not
+     *                               perspective
+     */
+    @SuppressWarnings("unchecked")
+    public List<CameraNode> cameras() {
+        List<Object> nodes = list(json, "nodes");
+        List<Object> cams = list(json, "cameras");
+        List<CameraNode> out = new ArrayList<>();
+        List<Object> scenes = list(json, "scenes");
+        if (scenes.isEmpty()) {
+            return out;
+        }
+        int scene = json.get("scene") instanceof Number n ? n.intValue() : 0;
+        Deque<Object[]> todo = new ArrayDeque<>();
+        List<Object> roots = list((Map<String, Object>) scenes.get(scene), "nodes");
+        for (int i = roots.size() - 1; i >= 0; i--) {
+            todo.push(new Object[] {((Number) roots.get(i)).intValue(), identity()});
+        }
+        int visited = 0;
+        while (!todo.isEmpty()) {
+            Object[] item = todo.pop();
+            if (++visited > nodes.size() + 1) {
+                throw new IllegalStateException("node hierarchy has a cycle");
+            }
+            Map<String, Object> n = (Map<String, Object>) nodes.get((Integer) item[0]);
+            double[] m = mul((double[]) item[1], local(n));
+            if (n.get("camera") instanceof Number ci) {
+                if (ci.intValue() < 0 || ci.intValue() >= cams.size()) {
+                    throw new IllegalStateException("node " + item[0] + ": no camera " + ci);
+                }
+                Map<String, Object> c = (Map<String, Object>) cams.get(ci.intValue());
+                if (!(c.get("perspective") instanceof Map<?, ?> p)) {
+                    throw new IllegalStateException("camera " + ci + " is not perspective");
+                }
+                out.add(new CameraNode(n.get("name") instanceof String s ? s : null, ci.intValue(),
+                        number(p, "yfov"), number(p, "znear"), number(p, "zfar"), number(p, "aspectRatio"),
+                        new double[] {m[12], m[13], m[14]}, rotationOf(m)));
+            }
+            List<Object> kids = list(n, "children");
+            for (int i = kids.size() - 1; i >= 0; i--) {
+                todo.push(new Object[] {((Number) kids.get(i)).intValue(), m});
+            }
+        }
+        return out;
+    }
+
+    private static double number(Map<?, ?> m, String key) {
+        return m.get(key) instanceof Number n ? n.doubleValue() : 0;
+    }
+
+    /** The rotation of a column-major matrix (scale removed), as a unit quaternion x, y, z, w. */
+    private static double[] rotationOf(double[] m) {
+        double[] r = new double[9]; // row-major 3x3
+        for (int c = 0; c < 3; c++) {
+            double l = Math.sqrt(m[c * 4] * m[c * 4] + m[c * 4 + 1] * m[c * 4 + 1] + m[c * 4 + 2] * m[c * 4 + 2]);
+            for (int k = 0; k < 3; k++) {
+                r[k * 3 + c] = l == 0 ? 0 : m[c * 4 + k] / l;
+            }
+        }
+        double tr = r[0] + r[4] + r[8];
+        double x;
+        double y;
+        double z;
+        double w;
+        if (tr > 0) {
+            double s = Math.sqrt(tr + 1) * 2;
+            w = s / 4;
+            x = (r[7] - r[5]) / s;
+            y = (r[2] - r[6]) / s;
+            z = (r[3] - r[1]) / s;
+        } else if (r[0] > r[4] && r[0] > r[8]) {
+            double s = Math.sqrt(1 + r[0] - r[4] - r[8]) * 2;
+            w = (r[7] - r[5]) / s;
+            x = s / 4;
+            y = (r[1] + r[3]) / s;
+            z = (r[2] + r[6]) / s;
+        } else if (r[4] > r[8]) {
+            double s = Math.sqrt(1 + r[4] - r[0] - r[8]) * 2;
+            w = (r[2] - r[6]) / s;
+            x = (r[1] + r[3]) / s;
+            y = s / 4;
+            z = (r[5] + r[7]) / s;
+        } else {
+            double s = Math.sqrt(1 + r[8] - r[0] - r[4]) * 2;
+            w = (r[3] - r[1]) / s;
+            x = (r[2] + r[6]) / s;
+            y = (r[5] + r[7]) / s;
+            z = s / 4;
+        }
+        double l = Math.sqrt(x * x + y * y + z * z + w * w);
+        return new double[] {x / l, y / l, z / l, w / l};
     }
 
     @SuppressWarnings("unchecked")

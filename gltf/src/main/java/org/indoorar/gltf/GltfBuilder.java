@@ -22,8 +22,9 @@ import org.slf4j.LoggerFactory;
  * Builds a glTF 2.0 asset and writes it as one binary .glb file (JSON chunk + BIN chunk, every
  * buffer and image embedded).
  *
- * <p>Add materials, meshes, nodes (children by index), optional scenes and lights; each {@code add}
- * returns the index to refer to it by. Coordinates are <b>site-local</b> floats in metres, glTF's
+ * <p>Add materials, meshes, nodes (children by index), optional scenes, lights and cameras; each
+ * {@code add} returns the index to refer to it by. A mesh may be used by any number of nodes:
+ * it is stored once and drawn once per node, through that node's transform (instancing). Coordinates are <b>site-local</b> floats in metres, glTF's
  * y-up right-handed frame; the {@link Origin} (double precision) says where they sit in the world.
  * When no scene is added, {@link #write} makes one scene of every node that has no parent.
  *
@@ -58,6 +59,7 @@ public final class GltfBuilder {
     private final List<Mesh> meshes = new ArrayList<>();
     private final List<Node> nodes = new ArrayList<>();
     private final List<Light> lights = new ArrayList<>();
+    private final List<Camera> cameras = new ArrayList<>();
     private final List<String> sceneNames = new ArrayList<>();
     private final List<List<Integer>> sceneRoots = new ArrayList<>();
     private final Map<String, Object> assetExtras = new LinkedHashMap<>();
@@ -121,6 +123,22 @@ public final class GltfBuilder {
         return lights.size() - 1;
     }
 
+    /** Adds a perspective camera and returns its index (attach it with {@link Node#withCamera}). */
+    public int addCamera(Camera c) {
+        cameras.add(Objects.requireNonNull(c));
+        return cameras.size() - 1;
+    }
+
+    /** Number of meshes added so far. */
+    public int meshCount() {
+        return meshes.size();
+    }
+
+    /** Number of cameras added so far. */
+    public int cameraCount() {
+        return cameras.size();
+    }
+
     /** Adds a scene of the given root nodes and returns its index; scene 0 is the default scene. */
     public int addScene(String name, List<Integer> roots) {
         sceneNames.add(name);
@@ -133,7 +151,7 @@ public final class GltfBuilder {
         return nodes.size();
     }
 
-    /** Triangles in all meshes. */
+    /** Triangles stored in all meshes (a mesh used by several nodes counts once). */
     public long triangleCount() {
         return meshes.stream().mapToLong(Mesh::triangleCount).sum();
     }
@@ -208,6 +226,9 @@ public final class GltfBuilder {
             }
             if (n.light() >= lights.size()) {
                 throw new IllegalStateException("node " + i + " (" + n.name() + "): no light " + n.light());
+            }
+            if (n.camera() >= cameras.size()) {
+                throw new IllegalStateException("node " + i + " (" + n.name() + "): no camera " + n.camera());
             }
             for (int c : n.children()) {
                 if (c < 0 || c >= nodes.size()) {
@@ -394,6 +415,9 @@ public final class GltfBuilder {
             if (n.mesh() >= 0) {
                 nj.put("mesh", n.mesh());
             }
+            if (n.camera() >= 0) {
+                nj.put("camera", n.camera());
+            }
             if (n.light() >= 0) {
                 nj.put("extensions", Map.of("KHR_lights_punctual", Map.of("light", n.light())));
             }
@@ -463,6 +487,28 @@ public final class GltfBuilder {
         }
         if (!materialJson.isEmpty()) {
             root.put("materials", materialJson);
+        }
+        if (!cameras.isEmpty()) {
+            List<Object> cj = new ArrayList<>();
+            for (Camera c : cameras) {
+                Map<String, Object> persp = new LinkedHashMap<>();
+                if (c.aspectRatio() > 0) {
+                    persp.put("aspectRatio", c.aspectRatio());
+                }
+                persp.put("yfov", c.yfov());
+                if (c.zfar() > 0) {
+                    persp.put("zfar", c.zfar());
+                }
+                persp.put("znear", c.znear());
+                Map<String, Object> m = new LinkedHashMap<>();
+                if (c.name() != null) {
+                    m.put("name", c.name());
+                }
+                m.put("type", "perspective");
+                m.put("perspective", persp);
+                cj.add(m);
+            }
+            root.put("cameras", cj);
         }
         if (!textures.isEmpty()) {
             root.put("textures", textures);

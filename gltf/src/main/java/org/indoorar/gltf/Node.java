@@ -6,9 +6,10 @@ import java.util.Map;
 import java.util.Objects;
 
 /**
- * A glTF node: a named transform in the site-local frame with optional mesh, light, children and
- * extras. The transform is applied as T * R * S (translation in metres, rotation a unit quaternion
- * x, y, z, w, scale per axis).
+ * A glTF node: a named transform in the site-local frame with optional mesh, light, camera,
+ * children and extras. The transform is applied as T * R * S (translation in metres, rotation a
+ * unit quaternion x, y, z, w, scale per axis). Several nodes may use the same mesh (each draws it
+ * through its own transform); a node has at most one parent.
  *
  * @param name        the name (the element id in IndoorAR; may be null)
  * @param children    indices of child nodes (as returned by {@link GltfBuilder#addNode})
@@ -17,11 +18,12 @@ import java.util.Objects;
  * @param scale       x, y, z (3 values) or null for 1
  * @param mesh        mesh index or -1
  * @param light       light index (KHR_lights_punctual) or -1
+ * @param camera      camera index (as returned by {@link GltfBuilder#addCamera}) or -1
  * @param extras      application data written as the node's {@code extras} (String, Number, Boolean,
  *                    List, Map values); empty for none
  */
 public record Node(String name, List<Integer> children, double[] translation, double[] rotation,
-                   double[] scale, int mesh, int light, Map<String, Object> extras) {
+                   double[] scale, int mesh, int light, int camera, Map<String, Object> extras) {
 
     public Node {
         children = children == null ? List.of() : List.copyOf(children);
@@ -32,6 +34,12 @@ public record Node(String name, List<Integer> children, double[] translation, do
         translation = translation == null ? null : translation.clone();
         rotation = rotation == null ? null : rotation.clone();
         scale = scale == null ? null : scale.clone();
+    }
+
+    /** A node without a camera. */
+    public Node(String name, List<Integer> children, double[] translation, double[] rotation, double[] scale,
+                int mesh, int light, Map<String, Object> extras) {
+        this(name, children, translation, rotation, scale, mesh, light, -1, extras);
     }
 
     private static void check(String what, double[] a, int n) {
@@ -50,44 +58,54 @@ public record Node(String name, List<Integer> children, double[] translation, do
 
     /** A node with a mesh and no transform. */
     public static Node ofMesh(String name, int mesh) {
-        return new Node(name, List.of(), null, null, null, mesh, -1, Map.of());
+        return new Node(name, List.of(), null, null, null, mesh, -1, -1, Map.of());
     }
 
     /** A group node with children and no transform. */
     public static Node group(String name, List<Integer> children) {
-        return new Node(name, children, null, null, null, -1, -1, Map.of());
+        return new Node(name, children, null, null, null, -1, -1, -1, Map.of());
     }
 
     /** A copy with another translation (metres, site-local). */
     public Node withTranslation(double x, double y, double z) {
-        return new Node(name, children, new double[] {x, y, z}, rotation, scale, mesh, light, extras);
+        return new Node(name, children, new double[] {x, y, z}, rotation, scale, mesh, light, camera, extras);
     }
 
     /** A copy with another rotation (unit quaternion x, y, z, w). */
     public Node withRotation(double x, double y, double z, double w) {
-        return new Node(name, children, translation, new double[] {x, y, z, w}, scale, mesh, light, extras);
+        return new Node(name, children, translation, new double[] {x, y, z, w}, scale, mesh, light, camera, extras);
     }
 
     /** A copy with another scale. */
     public Node withScale(double x, double y, double z) {
-        return new Node(name, children, translation, rotation, new double[] {x, y, z}, mesh, light, extras);
+        return new Node(name, children, translation, rotation, new double[] {x, y, z}, mesh, light, camera, extras);
     }
 
     /** A copy with these children. */
     public Node withChildren(List<Integer> value) {
-        return new Node(name, value, translation, rotation, scale, mesh, light, extras);
+        return new Node(name, value, translation, rotation, scale, mesh, light, camera, extras);
     }
 
     /** A copy with a light. */
     public Node withLight(int value) {
-        return new Node(name, children, translation, rotation, scale, mesh, value, extras);
+        return new Node(name, children, translation, rotation, scale, mesh, value, camera, extras);
+    }
+
+    /** A copy with a camera (its index in {@link GltfBuilder#addCamera}'s order). */
+    public Node withCamera(int value) {
+        return new Node(name, children, translation, rotation, scale, mesh, light, value, extras);
+    }
+
+    /** A copy with another mesh (-1 for none). */
+    public Node withMesh(int value) {
+        return new Node(name, children, translation, rotation, scale, value, light, camera, extras);
     }
 
     /** A copy with one more extras entry. */
     public Node withExtra(String key, Object value) {
         Map<String, Object> m = new LinkedHashMap<>(extras);
         m.put(Objects.requireNonNull(key), value);
-        return new Node(name, children, translation, rotation, scale, mesh, light, m);
+        return new Node(name, children, translation, rotation, scale, mesh, light, camera, m);
     }
 
     @Override

@@ -218,6 +218,81 @@ class GltfBuilderTest {
     }
 
     @Test
+    void meshesAreSharedAndCamerasWritten() throws IOException {
+        GltfBuilder b = new GltfBuilder();
+        int red = b.addMaterial(Material.opaque("red", 1, 0, 0));
+        int mesh = b.addMesh(Mesh.of("chair", quad(red, 0)));
+        List<Integer> chairs = new ArrayList<>();
+        for (int i = 0; i < 3; i++) {
+            chairs.add(b.addNode(Node.ofMesh("chair-" + i, mesh).withTranslation(2 * i, 0, 0)));
+        }
+        int cam = b.addCamera(new Camera("door", 0.8f, 0.125f, 200, 0));
+        int wide = b.addCamera(Camera.perspective("wide", 1.2f, 0.1f));
+        b.addNode(Node.group("door", List.of()).withCamera(cam).withTranslation(1, 1.6, 5));
+        int window = b.addNode(Node.group("window", List.of()).withCamera(wide)
+                .withRotation(0, 0.7071067811865476, 0, 0.7071067811865476));
+        List<Integer> kids = new ArrayList<>(chairs);
+        kids.add(window);
+        b.addNode(Node.group("room", kids).withTranslation(10, 0, 0));
+        assertThat(b.meshCount()).isEqualTo(1);
+        assertThat(b.cameraCount()).isEqualTo(2);
+        Path file = dir.resolve("cams.glb");
+        b.write(file);
+
+        GlbFile f = GlbFile.read(file);
+        assertThat((List<?>) f.json().get("meshes")).hasSize(1);
+        assertThat(f.triangleCount()).isEqualTo(3 * 2); // each use draws
+        assertThat(f.min()).containsExactly(new double[] {10, 0, 0}, within(1e-9));
+        assertThat(f.max()).containsExactly(new double[] {15, 1, 0}, within(1e-9));
+        @SuppressWarnings("unchecked")
+        Map<String, Object> c0 = (Map<String, Object>) ((List<?>) f.json().get("cameras")).get(0);
+        assertThat(c0).containsEntry("name", "door").containsEntry("type", "perspective");
+        assertThat(c0.get("perspective").toString()).contains("yfov=0.8").contains("znear=0.125").contains("zfar=200")
+                .doesNotContain("aspectRatio");
+        List<GlbFile.CameraNode> views = f.cameras();
+        assertThat(views).extracting(GlbFile.CameraNode::name).containsExactlyInAnyOrder("door", "window");
+        GlbFile.CameraNode w = views.stream().filter(v -> v.name().equals("window")).findFirst().orElseThrow();
+        assertThat(w.camera()).isEqualTo(wide);
+        assertThat(w.position()).containsExactly(new double[] {10, 0, 0}, within(1e-12));
+        assertThat(w.rotation()).containsExactly(new double[] {0, 0.7071067811865476, 0, 0.7071067811865476},
+                within(1e-12));
+        assertThat(w.yfov()).isCloseTo(1.2, within(1e-6));
+        assertThat(w.zfar()).isZero();
+        assertThat(f.namedNodes()).contains("door", "window");
+        GlbFile.CameraNode d = views.stream().filter(v -> v.name().equals("door")).findFirst().orElseThrow();
+        assertThat(d.camera()).isEqualTo(cam);
+        assertThat(d.position()).containsExactly(new double[] {1, 1.6, 5}, within(1e-12));
+        assertThat(d.znear()).isCloseTo(0.125, within(1e-9));
+
+        // jME draws the mesh three times and reads both cameras
+        Spatial root = load(file);
+        List<Geometry> geoms = new ArrayList<>();
+        List<com.jme3.scene.CameraNode> cams = new ArrayList<>();
+        root.depthFirstTraversal(s -> {
+            if (s instanceof Geometry g) {
+                geoms.add(g);
+            } else if (s instanceof com.jme3.scene.CameraNode c) {
+                cams.add(c);
+            }
+        });
+        assertThat(geoms).hasSize(3);
+        assertThat(cams).hasSize(2);
+    }
+
+    @Test
+    void camerasAreChecked() {
+        assertThatThrownBy(() -> Camera.perspective("c", 0, 0.1f)).hasMessageContaining("yfov");
+        assertThatThrownBy(() -> Camera.perspective("c", 3.2f, 0.1f)).hasMessageContaining("yfov");
+        assertThatThrownBy(() -> Camera.perspective("c", 1, 0)).hasMessageContaining("znear");
+        assertThatThrownBy(() -> new Camera("c", 1, 1, 0.5f, 0)).hasMessageContaining("zfar");
+        assertThatThrownBy(() -> new Camera("c", 1, 1, 0, -1)).hasMessageContaining("aspectRatio");
+        GltfBuilder b = new GltfBuilder();
+        b.addNode(Node.group("v", List.of()).withCamera(0));
+        assertThatThrownBy(() -> b.writeTo(java.nio.channels.Channels.newChannel(new ByteArrayOutputStream())))
+                .hasMessageContaining("no camera 0");
+    }
+
+    @Test
     void jsonWriterEscapesAndKeepsDoubles() {
         assertThat(Json.write(Map.of("k", "a\"b\\\n\u0001"))).isEqualTo("{\"k\":\"a\\\"b\\\\\\n\\u0001\"}");
         assertThat(Json.write(List.of(5_039_511.305, 1.0, 0.1f, 3))).isEqualTo("[5039511.305,1,0.1,3]");
