@@ -14,6 +14,7 @@ import java.util.List;
 import java.util.Map;
 import javax.imageio.ImageIO;
 import org.indoorar.gltf.AlphaMode;
+import org.indoorar.gltf.Camera;
 import org.indoorar.gltf.GltfBuilder;
 import org.indoorar.gltf.Light;
 import org.indoorar.gltf.Material;
@@ -31,12 +32,34 @@ import org.joml.Vector3d;
 /**
  * Converts a parsed VRML97 scene to glTF 2.0.
  *
- * <p>Transforms are baked: every vertex is transformed to the model frame in double precision,
- * the origin is subtracted, and only then is it rounded to a float, so a model in world
+ * <p>Geometry drawn once is baked: every vertex is transformed to the model frame in double
+ * precision, the origin is subtracted, and only then is it rounded to a float, so a model in world
  * coordinates keeps millimetres. The glTF keeps the VRML hierarchy of DEF-named grouping nodes
  * (their names are the element ids), each with an identity transform; unnamed groups are merged
- * into their parent. Each Shape becomes a mesh node (named by the Shape's or its geometry's DEF
- * name when there is one).
+ * into their parent. Each use of a Shape becomes a mesh node (named by the Shape's or its
+ * geometry's DEF name when there is one).
+ *
+ * <p>DEF/USE is shared, not copied: geometry drawn more than once (the same geometry node with the
+ * same appearance node, which a USE'd Shape, a Shape inside a USE'd group, or a USE'd geometry
+ * under the same appearance gives) becomes one glTF mesh in the geometry's own frame, and each
+ * use's node carries that use's whole transform as translation, rotation and scale (the
+ * translation computed in double precision, minus the origin). Colours, normals, texture coordinates, ccw, solid and creaseAngle belong to the mesh.
+ * Two exceptions: a use under a mirroring transform refers to a mirrored copy of the mesh (shared
+ * by all mirrored uses), so that every node keeps a positive determinant; a use whose transform
+ * glTF cannot express (shear, from a non-uniform scale above a rotation, or a zero scale) is
+ * baked. Geometry whose own coordinates lie beyond {@link ConvertOptions#AUTO_ORIGIN_LIMIT} is
+ * stored relative to the floor of its minimum corner, which the nodes' translations add back.
+ *
+ * <p>Each Viewpoint becomes a perspective glTF camera on its own node, named by the Viewpoint's
+ * DEF name or else its description. Both look down their local -z with +y up, so the node's
+ * rotation is the Viewpoint's orientation in the model frame. VRML's fieldOfView is the smaller
+ * of the view's two angles; it is written as the vertical angle {@code yfov} with no aspect ratio,
+ * which is the same view on a landscape viewport (width at least the height; on a portrait one
+ * the horizontal angle would be the smaller). The near plane is half the bound NavigationInfo's
+ * avatarSize[0] (VRML's recommendation), the far plane its visibilityLimit (none when 0), both
+ * scaled by the Viewpoint's transform as VRML says; without an avatarSize the near plane is
+ * {@link #DEFAULT_ZNEAR}. The node keeps {@code extras."indoorar:viewpoint"} (description,
+ * fieldOfView, jump).
  *
  * <p>Frames: the VRML model frame is y-up like glTF; the glTF point (x, y, z) is the model point
  * (x + ox, y + oy, z + oz) for the origin o. The origin is written as {@link Origin} with
@@ -52,12 +75,25 @@ import org.joml.Vector3d;
  */
 public final class VrmlToGltf {
 
+    /** Near clipping plane of a Viewpoint's camera (metres) when no NavigationInfo gives an avatarSize. */
+    public static final double DEFAULT_ZNEAR = 0.1;
+
+    /** VRML's default Viewpoint.fieldOfView (radians). */
+    static final double DEFAULT_FIELD_OF_VIEW = 0.785398;
+
+    /** Largest cosine between two axes of a transform still taken as perpendicular (no shear). */
+    private static final double SHEAR_TOLERANCE = 1e-6;
+
     private final ConvertOptions options;
     private final List<VrmlWarning> warnings = new ArrayList<>();
     private final Map<Path, VrmlScene> inlineCache = new HashMap<>();
     private final Deque<Path> inlineStack = new ArrayDeque<>();
     private final List<ShapeInstance> shapes = new ArrayList<>();
     private final List<LightInstance> lights = new ArrayList<>();
+    private final List<ViewpointInstance> viewpoints = new ArrayList<>();
+    private final Map<ShareKey, Integer> shareableUses = new HashMap<>();
+    private final Map<ShareKey, SharedMesh> sharedMeshes = new HashMap<>();
+    private VrmlNode navigationInfo;
     private final Map<MaterialKey, Integer> materials = new HashMap<>();
     private final Map<Object, Texture> textures = new HashMap<>();
     private final Map<String, Boolean> warnedTypes = new HashMap<>();
@@ -76,8 +112,10 @@ public final class VrmlToGltf {
         final List<TNode> children = new ArrayList<>();
         int mesh = -1;
         int light = -1;
+        int camera = -1;
         double[] translation;
         double[] rotation;
+        double[] scale;
         Map<String, Object> extras;
 
         TNode(String name) {
@@ -86,6 +124,44 @@ public final class VrmlToGltf {
     }
 
     private record ShapeInstance(VrmlNode shape, Matrix4d m, TNode parent) {
+    }
+
+    /**
+     * What makes two uses of geometry drawable by one glTF mesh: the same geometry node, the same
+     * appearance node (materials and textures belong to the mesh's primitives) and the same
+     * handedness of the use's transform (a mirrored use draws the mirror image of the mesh).
+     */
+    private record ShareKey(VrmlNode geometry, VrmlNode appearance, boolean mirrored) {
+    }
+
+    /**
+     * A mesh written once for several uses.
+     *
+     * @param mesh      the glTF mesh index
+     * @param primitive its primitive (for the counts)
+     * @param anchor    the mesh-frame point its positions are relative to (zero unless the geometry's
+     *                  own coordinates are too far out for floats)
+     */
+    private record SharedMesh(int mesh, Primitive primitive, double[] anchor) {
+    }
+
+    /**
+     * Where a primitive's positions go: each point p becomes {@code m p - sub}. With {@code rebase},
+     * {@code sub} is chosen from the geometry itself when its coordinates are first transformed.
+     */
+    private static final class Frame {
+        final Matrix4d m;
+        double[] sub;
+        final boolean rebase;
+
+        Frame(Matrix4d m, double[] sub, boolean rebase) {
+            this.m = m;
+            this.sub = sub;
+            this.rebase = rebase;
+        }
+    }
+
+    private record ViewpointInstance(VrmlNode viewpoint, Matrix4d m, TNode node) {
     }
 
     private record LightInstance(VrmlNode light, Matrix4d m, TNode parent) {
@@ -140,10 +216,19 @@ public final class VrmlToGltf {
         gltf = new GltfBuilder().generator("IndoorAR VRML97 converter")
                 .origin(new Origin(ox, -oz, oy, options.crs()));
         for (ShapeInstance s : shapes) {
+            ShareKey k = shareKey(s);
+            if (k != null) {
+                shareableUses.merge(k, 1, Integer::sum);
+            }
+        }
+        for (ShapeInstance s : shapes) {
             shape(s);
         }
         for (LightInstance l : lights) {
             light(l);
+        }
+        for (ViewpointInstance v : viewpoints) {
+            camera(v);
         }
         List<Integer> roots = new ArrayList<>();
         for (TNode c : root.children) {
@@ -161,7 +246,7 @@ public final class VrmlToGltf {
         if (t.name != null) {
             named.add(t.name);
         }
-        Node n = new Node(t.name, kids, t.translation, t.rotation, null, t.mesh, t.light, t.extras);
+        Node n = new Node(t.name, kids, t.translation, t.rotation, t.scale, t.mesh, t.light, t.camera, t.extras);
         return gltf.addNode(n);
     }
 
@@ -212,7 +297,15 @@ public final class VrmlToGltf {
             case "DirectionalLight", "PointLight", "SpotLight" -> lights.add(new LightInstance(n, new Matrix4d(m),
                     parent));
             case "Viewpoint" -> viewpoint(n, m, parent);
-            case "Background", "Fog", "NavigationInfo", "Sound", "AudioClip", "Text", "FontStyle", "MovieTexture" ->
+            case "NavigationInfo" -> {
+                // VRML binds the first NavigationInfo of the main file; those of Inlines are not bound
+                if (navigationInfo == null && inlineStack.size() <= 1) {
+                    navigationInfo = n;
+                }
+                warnOnce(n.typeName(), n.pos(), "NavigationInfo: only avatarSize and visibilityLimit are kept (the "
+                        + "cameras' clipping planes)");
+            }
+            case "Background", "Fog", "Sound", "AudioClip", "Text", "FontStyle", "MovieTexture" ->
                     warnOnce(n.typeName(), n.pos(), n.typeName() + " is not converted");
             case "WorldInfo", "Script", "TimeSensor", "TouchSensor", "PlaneSensor", "SphereSensor", "CylinderSensor",
                  "ProximitySensor", "VisibilitySensor", "ColorInterpolator", "CoordinateInterpolator",
@@ -322,27 +415,13 @@ public final class VrmlToGltf {
         return sb.append(p.getFileName()).toString();
     }
 
+    /** A Viewpoint's node is placed now (keeping its order among its siblings); its camera is made in pass 2. */
     private void viewpoint(VrmlNode n, Matrix4d m, TNode parent) {
-        Vector3d pos = m.transformPosition(new Vector3d(n.vec("position", 0, 0, 10)[0], n.vec("position", 0, 0, 10)[1],
-                n.vec("position", 0, 0, 10)[2]));
-        Quaterniond q = new Quaterniond();
-        m.getNormalizedRotation(q);
-        q.mul(axisAngle(n.vec("orientation", 0, 0, 1, 0)));
-        TNode v = new TNode(n.defName());
-        v.translation = new double[] {pos.x - ox, pos.y - oy, pos.z - oz};
-        // translation is fixed after the origin is known, see chooseOrigin
-        v.rotation = new double[] {q.x, q.y, q.z, q.w};
-        Map<String, Object> vp = new LinkedHashMap<>();
-        vp.put("description", n.string("description", ""));
-        vp.put("fieldOfView", n.number("fieldOfView", 0.785398));
-        v.extras = Map.of("indoorar:viewpoint", vp);
-        pendingViewpoints.add(new double[][] {{pos.x, pos.y, pos.z}});
-        pendingViewpointNodes.add(v);
+        String description = n.string("description", "");
+        TNode v = new TNode(n.defName() != null ? n.defName() : description.isBlank() ? null : description);
+        viewpoints.add(new ViewpointInstance(n, new Matrix4d(m), v));
         parent.children.add(v);
     }
-
-    private final List<double[][]> pendingViewpoints = new ArrayList<>();
-    private final List<TNode> pendingViewpointNodes = new ArrayList<>();
 
     private void chooseOrigin() {
         double[] o = options.origin();
@@ -378,10 +457,6 @@ public final class VrmlToGltf {
         ox = o[0];
         oy = o[1];
         oz = o[2];
-        for (int i = 0; i < pendingViewpointNodes.size(); i++) {
-            double[] p = pendingViewpoints.get(i)[0];
-            pendingViewpointNodes.get(i).translation = new double[] {p[0] - ox, p[1] - oy, p[2] - oz};
-        }
     }
 
     // ---- pass 2: shapes and lights ----
@@ -424,6 +499,103 @@ public final class VrmlToGltf {
         li.parent().children.add(t);
     }
 
+    /** A Viewpoint's camera and its node's place (see the class comment). */
+    private void camera(ViewpointInstance vi) {
+        VrmlNode n = vi.viewpoint();
+        Matrix4d m = vi.m();
+        double[] p = n.vec("position", 0, 0, 10);
+        Vector3d pos = m.transformPosition(new Vector3d(p[0], p[1], p[2]));
+        Quaterniond q = new Quaterniond();
+        m.getNormalizedRotation(q);
+        q.mul(axisAngle(n.vec("orientation", 0, 0, 1, 0))).normalize();
+        double fov = n.number("fieldOfView", DEFAULT_FIELD_OF_VIEW);
+        if (!(fov > 0 && fov < Math.PI)) {
+            warnings.add(new VrmlWarning(n.pos(), "Viewpoint.fieldOfView " + fov + " is not in (0, pi): "
+                    + DEFAULT_FIELD_OF_VIEW + " is used"));
+            fov = DEFAULT_FIELD_OF_VIEW;
+        }
+        double scale = Math.cbrt(Math.abs(m.determinant3x3()));
+        if (!(scale > 0 && Double.isFinite(scale))) {
+            scale = 1;
+        }
+        double znear = DEFAULT_ZNEAR;
+        double zfar = 0;
+        if (navigationInfo != null) {
+            double[] avatar = navigationInfo.doubles("avatarSize");
+            if (avatar.length > 0 && avatar[0] > 0) {
+                znear = avatar[0] / 2 * scale;
+            }
+            double visibility = navigationInfo.number("visibilityLimit", 0);
+            if (visibility > 0) {
+                zfar = visibility * scale;
+                if ((float) zfar <= (float) znear) {
+                    warnings.add(new VrmlWarning(navigationInfo.pos(), "NavigationInfo.visibilityLimit " + visibility
+                            + " is not beyond the near plane " + znear + ": the cameras have no far plane"));
+                    zfar = 0;
+                }
+            }
+        }
+        TNode t = vi.node();
+        t.camera = gltf.addCamera(new Camera(t.name, (float) fov, (float) znear, (float) zfar, 0));
+        t.translation = new double[] {pos.x - ox, pos.y - oy, pos.z - oz};
+        if (q.x != 0 || q.y != 0 || q.z != 0) {
+            t.rotation = new double[] {q.x, q.y, q.z, q.w};
+        }
+        Map<String, Object> vp = new LinkedHashMap<>();
+        vp.put("description", n.string("description", ""));
+        vp.put("fieldOfView", n.number("fieldOfView", DEFAULT_FIELD_OF_VIEW));
+        vp.put("jump", n.bool("jump", true));
+        t.extras = Map.of("indoorar:viewpoint", vp);
+    }
+
+    /**
+     * The key under which a use of a Shape can share its mesh with other uses, or null when it
+     * cannot: no geometry, or a transform glTF's translation-rotation-scale cannot express
+     * (shear from a non-uniform scale under a rotation, or a zero scale).
+     */
+    private static ShareKey shareKey(ShapeInstance si) {
+        VrmlNode geom = si.shape().node("geometry");
+        if (geom == null || decompose(si.m()) == null) {
+            return null;
+        }
+        return new ShareKey(geom, si.shape().node("appearance"), si.m().determinant3x3() < 0);
+    }
+
+    /**
+     * Splits the linear part of {@code m} into a rotation and a scale per axis, R S:
+     * {@code {{qx, qy, qz, qw}, {sx, sy, sz}}} (sx negative when the determinant is), or null when
+     * it has shear or a zero scale.
+     */
+    static double[][] decompose(Matrix4d m) {
+        Vector3d[] c = {new Vector3d(m.m00(), m.m01(), m.m02()), new Vector3d(m.m10(), m.m11(), m.m12()),
+                new Vector3d(m.m20(), m.m21(), m.m22())};
+        double[] s = new double[3];
+        for (int k = 0; k < 3; k++) {
+            s[k] = c[k].length();
+            if (!(s[k] > 1e-12) || !Double.isFinite(s[k])) {
+                return null;
+            }
+            c[k].div(s[k]);
+            if (Math.abs(s[k] - 1) < 1e-12) {
+                s[k] = 1;
+            }
+        }
+        for (int a = 0; a < 3; a++) {
+            for (int b = a + 1; b < 3; b++) {
+                if (Math.abs(c[a].dot(c[b])) > SHEAR_TOLERANCE) {
+                    return null;
+                }
+            }
+        }
+        if (c[0].dot(new Vector3d(c[1]).cross(c[2])) < 0) {
+            c[0].negate();
+            s[0] = -s[0];
+        }
+        Quaterniond q = new Quaterniond().setFromNormalized(new Matrix3d(c[0].x, c[0].y, c[0].z, c[1].x, c[1].y,
+                c[1].z, c[2].x, c[2].y, c[2].z)).normalize();
+        return new double[][] {{q.x, q.y, q.z, q.w}, s};
+    }
+
     private void shape(ShapeInstance si) throws IOException, VrmlException {
         VrmlNode shape = si.shape();
         VrmlNode geom = shape.node("geometry");
@@ -432,13 +604,78 @@ public final class VrmlToGltf {
         }
         VrmlNode app = shape.node("appearance");
         String name = shape.defName() != null ? shape.defName() : geom.defName();
-        Primitive prim;
+        ShareKey key = shareKey(si);
+        if (key != null && shareableUses.getOrDefault(key, 0) > 1) {
+            sharedUse(si, key, name);
+            return;
+        }
+        Primitive prim = primitive(geom, app, new Frame(si.m(), new double[] {ox, oy, oz}, false));
+        if (prim == null) {
+            return;
+        }
+        count(prim);
+        TNode t = new TNode(name);
+        t.mesh = gltf.addMesh(Mesh.of(name, prim));
+        si.parent().children.add(t);
+    }
+
+    /**
+     * One use of geometry that is used more than once: the mesh is made at the first use, in the
+     * geometry's own frame (mirrored in x for mirrored uses, so that every node's transform keeps
+     * its handedness), and each use is a node that carries the use's transform and refers to it.
+     */
+    private void sharedUse(ShapeInstance si, ShareKey key, String name) throws IOException, VrmlException {
+        SharedMesh sm = sharedMeshes.get(key);
+        if (sm == null) {
+            if (sharedMeshes.containsKey(key)) {
+                return; // the geometry draws nothing
+            }
+            Matrix4d f = key.mirrored() ? new Matrix4d().scaling(-1, 1, 1) : new Matrix4d();
+            Frame frame = new Frame(f, null, true);
+            Primitive prim = primitive(key.geometry(), key.appearance(), frame);
+            sm = prim == null ? null : new SharedMesh(gltf.addMesh(Mesh.of(name, prim)), prim, frame.sub);
+            sharedMeshes.put(key, sm);
+            if (sm == null) {
+                return;
+            }
+        }
+        count(sm.primitive());
+        // the mesh point v is the model point F^-1 (v + anchor), F the mesh frame's mirror (its own inverse)
+        Matrix4d m = new Matrix4d(si.m());
+        if (key.mirrored()) {
+            m.scale(-1, 1, 1);
+        }
+        double[][] rs = decompose(m);
+        double[] a = sm.anchor();
+        Vector3d t = m.transformPosition(new Vector3d(a[0], a[1], a[2]));
+        TNode node = new TNode(name);
+        node.mesh = sm.mesh();
+        node.translation = new double[] {t.x - ox, t.y - oy, t.z - oz};
+        if (rs[0][0] != 0 || rs[0][1] != 0 || rs[0][2] != 0) {
+            node.rotation = rs[0];
+        }
+        if (rs[1][0] != 1 || rs[1][1] != 1 || rs[1][2] != 1) {
+            node.scale = rs[1];
+        }
+        si.parent().children.add(node);
+    }
+
+    private void count(Primitive prim) {
+        switch (prim.mode()) {
+            case TRIANGLES -> triangles += prim.elementCount();
+            case LINES -> segments += prim.elementCount();
+            case POINTS -> pointCount += prim.elementCount();
+        }
+    }
+
+    /** The primitive of one geometry node, its positions placed by {@code frame}; null when it draws nothing. */
+    private Primitive primitive(VrmlNode geom, VrmlNode app, Frame frame) throws IOException, VrmlException {
         try {
-            prim = switch (geom.typeName()) {
+            return switch (geom.typeName()) {
                 case "IndexedFaceSet", "Box", "Sphere", "Cylinder", "Cone", "ElevationGrid", "Extrusion" ->
-                        faces(geom, app, si.m());
-                case "IndexedLineSet" -> lines(geom, app, si.m());
-                case "PointSet" -> points(geom, app, si.m());
+                        faces(geom, app, frame);
+                case "IndexedLineSet" -> lines(geom, app, frame);
+                case "PointSet" -> points(geom, app, frame);
                 case "Text" -> {
                     warnOnce("Text", geom.pos(), "Text is not converted (no font geometry)");
                     yield null;
@@ -452,26 +689,48 @@ public final class VrmlToGltf {
             throw new VrmlException(geom.pos().file(), geom.pos().line(), geom.pos().column(), geom.typeName() + ": "
                     + e.getMessage());
         }
-        if (prim == null) {
-            return;
-        }
-        int mesh = gltf.addMesh(Mesh.of(name, prim));
-        TNode t = new TNode(name);
-        t.mesh = mesh;
-        si.parent().children.add(t);
     }
 
-    /** Coordinates of a geometry node's Coordinate, transformed by m, minus the origin. */
-    private double[] transformed(double[] local, Matrix4d m) {
+    /**
+     * Coordinates of a geometry node transformed by the frame's matrix, minus its offset (the
+     * origin; or, for a rebased frame, the floor of the coordinates' minimum corner when they lie
+     * beyond {@link ConvertOptions#AUTO_ORIGIN_LIMIT}, else zero).
+     */
+    private static double[] transformed(double[] local, Frame frame) {
         double[] out = new double[local.length];
         Vector3d v = new Vector3d();
         for (int i = 0; i + 2 < local.length; i += 3) {
-            m.transformPosition(v.set(local[i], local[i + 1], local[i + 2]));
-            out[i] = v.x - ox;
-            out[i + 1] = v.y - oy;
-            out[i + 2] = v.z - oz;
+            frame.m.transformPosition(v.set(local[i], local[i + 1], local[i + 2]));
+            out[i] = v.x;
+            out[i + 1] = v.y;
+            out[i + 2] = v.z;
+        }
+        if (frame.sub == null) {
+            frame.sub = frame.rebase ? anchor(out) : new double[3];
+        }
+        double[] o = frame.sub;
+        for (int i = 0; i + 2 < out.length; i += 3) {
+            out[i] -= o[0];
+            out[i + 1] -= o[1];
+            out[i + 2] -= o[2];
         }
         return out;
+    }
+
+    /** Zero, or the floor of the minimum corner when the points reach beyond the float-safe distance. */
+    private static double[] anchor(double[] xyz) {
+        double[] min = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE};
+        double reach = 0;
+        for (int i = 0; i + 2 < xyz.length; i += 3) {
+            for (int k = 0; k < 3; k++) {
+                min[k] = Math.min(min[k], xyz[i + k]);
+                reach = Math.max(reach, Math.abs(xyz[i + k]));
+            }
+        }
+        if (reach <= ConvertOptions.AUTO_ORIGIN_LIMIT) {
+            return new double[3];
+        }
+        return new double[] {Math.floor(min[0]), Math.floor(min[1]), Math.floor(min[2])};
     }
 
     private static double[] transformedNormals(double[] local, Matrix4d m) {
@@ -491,8 +750,9 @@ public final class VrmlToGltf {
         return out;
     }
 
-    private Primitive faces(VrmlNode g, VrmlNode app, Matrix4d m) throws IOException, VrmlException,
+    private Primitive faces(VrmlNode g, VrmlNode app, Frame frame) throws IOException, VrmlException,
             Mesher.BadIndexException {
+        Matrix4d m = frame.m;
         FaceSet local;
         boolean solid = g.bool("solid", true);
         switch (g.typeName()) {
@@ -525,7 +785,7 @@ public final class VrmlToGltf {
             tc = textureTransform(tc, app.node("textureTransform"));
         }
         boolean flip = m.determinant() < 0;
-        FaceSet fs = new FaceSet(transformed(local.coords(), m), local.coordIndex(),
+        FaceSet fs = new FaceSet(transformed(local.coords(), frame), local.coordIndex(),
                 transformedNormals(local.normals(), m), local.normalBind(), local.colors(), local.colorBind(), tc, texBind,
                 local.ccw() != flip, local.convex(), local.creaseAngle());
         float alpha = alpha(app);
@@ -533,7 +793,6 @@ public final class VrmlToGltf {
         if (md.indices().length == 0) {
             return null;
         }
-        triangles += md.indices().length / 3;
         int mat = material(app, !solid, md.colors() != null, false, tex);
         return new Primitive(PrimitiveMode.TRIANGLES, md.positions(), md.normals(), md.texcoords(), md.colors(),
                 md.indices(), mat);
@@ -620,12 +879,12 @@ public final class VrmlToGltf {
         return out;
     }
 
-    private Primitive lines(VrmlNode g, VrmlNode app, Matrix4d m) throws Mesher.BadIndexException {
+    private Primitive lines(VrmlNode g, VrmlNode app, Frame frame) throws Mesher.BadIndexException {
         VrmlNode coord = g.node("coord");
         if (coord == null) {
             return null;
         }
-        double[] pts = transformed(coord.doubles("point"), m);
+        double[] pts = transformed(coord.doubles("point"), frame);
         int[] ci = g.ints("coordIndex");
         VrmlNode color = g.node("color");
         double[] cols = color == null ? null : color.doubles("color");
@@ -677,7 +936,6 @@ public final class VrmlToGltf {
         if (ic == 0) {
             return null;
         }
-        segments += ic / 2;
         int mat = material(app, true, col != null, true, null);
         return new Primitive(PrimitiveMode.LINES, java.util.Arrays.copyOf(pos, vc * 3), null, null,
                 col == null ? null : java.util.Arrays.copyOf(col, vc * 4), java.util.Arrays.copyOf(idx, ic), mat);
@@ -690,12 +948,12 @@ public final class VrmlToGltf {
         return a[i];
     }
 
-    private Primitive points(VrmlNode g, VrmlNode app, Matrix4d m) {
+    private Primitive points(VrmlNode g, VrmlNode app, Frame frame) {
         VrmlNode coord = g.node("coord");
         if (coord == null || coord.doubles("point").length == 0) {
             return null;
         }
-        double[] pts = transformed(coord.doubles("point"), m);
+        double[] pts = transformed(coord.doubles("point"), frame);
         float[] pos = new float[pts.length];
         for (int i = 0; i < pts.length; i++) {
             pos[i] = (float) pts[i];
@@ -718,7 +976,6 @@ public final class VrmlToGltf {
                 warnings.add(new VrmlWarning(g.pos(), "PointSet has fewer colours than points: colours ignored"));
             }
         }
-        pointCount += pos.length / 3;
         int mat = material(app, true, col != null, true, null);
         return new Primitive(PrimitiveMode.POINTS, pos, null, null, col, null, mat);
     }
