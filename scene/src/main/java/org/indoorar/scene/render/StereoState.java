@@ -11,6 +11,7 @@ import com.jme3.renderer.ViewPort;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
+import org.indoorar.scene.aug.VideoBackgroundState;
 import org.indoorar.scene.graph.SceneGraph;
 
 /**
@@ -21,7 +22,14 @@ import org.indoorar.scene.graph.SceneGraph;
  * {@link SceneViewState} are switched off; the scene graph is still updated by that state.
  *
  * <p>The augmentation is drawn on top of the model in each eye when {@code augmentationOnTop}.
- * Render thread only.
+ *
+ * <p>AR mode in stereo: while a {@link VideoBackgroundState} is attached and enabled, each eye
+ * shows the video behind its scene ({@link VideoBackgroundState#showIn} with the two eyes: the same
+ * frame in both, each eye the part inside its frustum; give the eyes the video camera's vertical
+ * field of view to see it all in height) and the eyes' views clear only depth; with the model
+ * transparent and the augmentation on top this is the mono AR mode per eye. The video state is
+ * looked up every frame, so it may be attached, enabled or disabled before or after this state;
+ * when stereo is switched off the video goes back to the application's camera. Render thread only.
  */
 public final class StereoState extends BaseAppState {
 
@@ -30,9 +38,13 @@ public final class StereoState extends BaseAppState {
     private float eyeSeparation;
     private float fovYDegrees;
     private final List<ViewPort> views = new ArrayList<>();
+    private final List<ViewPort> sceneViews = new ArrayList<>();
     private final List<ViewPort> disabled = new ArrayList<>();
     private Camera left;
     private Camera right;
+    private ColorRGBA background;
+    private VideoBackgroundState video;
+    private boolean videoShown;
 
     /**
      * @param scene             the scene to draw
@@ -85,7 +97,7 @@ public final class StereoState extends BaseAppState {
             String name = eye == left ? "left" : "right";
             ViewPort v = rm.createMainView("indoorar-stereo-" + name, eye);
             v.setClearFlags(true, true, true);
-            v.setBackgroundColor(app.getViewPort().getBackgroundColor());
+            v.setBackgroundColor(background != null ? background : app.getViewPort().getBackgroundColor());
             v.attachScene(scene.model());
             ViewPort o = null;
             if (augmentationOnTop) {
@@ -96,6 +108,7 @@ public final class StereoState extends BaseAppState {
                 v.attachScene(scene.augmentation());
             }
             views.add(v);
+            sceneViews.add(v);
             if (o != null) {
                 views.add(o);
             }
@@ -107,6 +120,7 @@ public final class StereoState extends BaseAppState {
     protected void cleanup(Application app) {
         views.forEach(app.getRenderManager()::removeMainView);
         views.clear();
+        sceneViews.clear();
     }
 
     @Override
@@ -131,6 +145,11 @@ public final class StereoState extends BaseAppState {
         views.forEach(v -> v.setEnabled(false));
         disabled.forEach(v -> v.setEnabled(true));
         disabled.clear();
+        if (video != null) {
+            video.showInMain();
+            video = null;
+        }
+        showVideo(false);
     }
 
     @Override
@@ -146,6 +165,27 @@ public final class StereoState extends BaseAppState {
             Vector3f at = main.getLocation().add(main.getLeft().mult(sign * eyeSeparation / 2));
             eye.setFrame(at, main.getRotation());
         }
+        VideoBackgroundState v = getStateManager().getState(VideoBackgroundState.class);
+        if (v != video) {
+            if (video != null) {
+                video.showInMain();
+            }
+            video = v;
+        }
+        if (video != null) {
+            video.showIn(left, right);
+        }
+        showVideo(video != null && video.isInitialized() && video.isEnabled());
+    }
+
+    /** True while the eyes show a video background. */
+    public boolean showsVideo() {
+        return videoShown;
+    }
+
+    private void showVideo(boolean on) {
+        videoShown = on;
+        sceneViews.forEach(v -> v.setClearFlags(!on, true, true));
     }
 
     /** Disparity, pixels, of a point {@code depth} metres ahead between the two halves of a {@code height}-pixel window. */
@@ -154,8 +194,12 @@ public final class StereoState extends BaseAppState {
         return f * eyeSeparation / depth;
     }
 
-    /** Sets the background of both eyes. */
+    /**
+     * Sets the background of both eyes (before or after attaching; by default the application
+     * viewport's background when this state is initialised). Hidden behind a video background.
+     */
     public void setBackground(ColorRGBA c) {
-        views.forEach(v -> v.setBackgroundColor(c));
+        background = c.clone();
+        views.forEach(v -> v.setBackgroundColor(background));
     }
 }

@@ -185,4 +185,29 @@ class AugmentationTest {
         VideoFrame f = VideoFrame.ofBgr(1, 1, new byte[] {1, 2, 3}, 5);
         assertThat(f.rgb()).containsExactly(3, 2, 1);
     }
+
+    @Test
+    void videoOverlapMapsAnEyeFrustumIntoTheFrame() {
+        Camera video = new Camera(640, 480);
+        video.setFrustumPerspective(50, 640 / 480f, 0.1f, 100);
+        // The video's own camera: the whole frame over the whole viewport.
+        assertThat(VideoBackgroundState.overlap(video, video)).containsExactly(new float[] {0, 0, 640, 480, 0, 0, 1, 1},
+                within(1e-3f));
+        // An eye of a side-by-side pair: same vertical field, half the aspect, another near plane:
+        // the middle half of the frame's columns over its whole viewport (GUI pixels span the camera's width).
+        Camera eye = new Camera(640, 480);
+        eye.setFrustumPerspective(50, 320 / 480f, 0.5f, 100);
+        assertThat(VideoBackgroundState.overlap(eye, video)).containsExactly(
+                new float[] {0, 0, 640, 480, 0.25f, 0, 0.75f, 1}, within(1e-4f));
+        // An eye twice as wide in tangent both ways: the whole frame in the middle half of each axis.
+        Camera wide = new Camera(640, 480);
+        float t = 2 * (float) Math.tan(Math.toRadians(25));
+        wide.setFrustum(1, 100, -t * 640 / 480f, t * 640 / 480f, t, -t);
+        assertThat(VideoBackgroundState.overlap(wide, video)).containsExactly(
+                new float[] {160, 120, 480, 360, 0, 0, 1, 1}, within(1e-3f));
+        // A frustum off to one side of the video's: no overlap.
+        Camera aside = new Camera(640, 480);
+        aside.setFrustum(1, 100, 2, 3, 0.2f, -0.2f);
+        assertThat(VideoBackgroundState.overlap(aside, video)).isNull();
+    }
 }
