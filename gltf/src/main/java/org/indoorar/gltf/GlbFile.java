@@ -73,6 +73,8 @@ public record GlbFile(Origin origin, List<String> namedNodes, long triangleCount
         }
         try {
             return summarise(json);
+        } catch (IllegalStateException e) {
+            throw new IOException(file + ": " + e.getMessage(), e);
         } catch (RuntimeException e) {
             throw new IOException(file + ": inconsistent glTF: " + e, e);
         }
@@ -207,7 +209,7 @@ public record GlbFile(Origin origin, List<String> namedNodes, long triangleCount
         List<Integer> roots = new ArrayList<>();
         if (!scenes.isEmpty()) {
             int scene = json.get("scene") instanceof Number n ? n.intValue() : 0;
-            for (Object r : list((Map<String, Object>) scenes.get(scene), "nodes")) {
+            for (Object r : list((Map<String, Object>) at(scenes, scene, "scene", "scenes"), "nodes")) {
                 roots.add(((Number) r).intValue());
             }
         }
@@ -215,8 +217,9 @@ public record GlbFile(Origin origin, List<String> namedNodes, long triangleCount
         long[] triangles = {0};
         double[] min = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE};
         double[] max = {-Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
+        boolean[] seen = new boolean[nodes.size()];
         for (int r : roots) {
-            visit(nodes, meshes, accessors, r, identity(), names, triangles, min, max, 0);
+            visit(nodes, meshes, accessors, r, identity(), names, triangles, min, max, seen);
         }
         boolean any = min[0] <= max[0];
         return new GlbFile(origin, Collections.unmodifiableList(names), triangles[0], any ? min : null,
@@ -226,25 +229,28 @@ public record GlbFile(Origin origin, List<String> namedNodes, long triangleCount
     @SuppressWarnings("unchecked")
     private static void visit(List<Object> nodes, List<Object> meshes, List<Object> accessors, int index,
                               double[] parent, List<String> names, long[] triangles, double[] min, double[] max,
-                              int depth) {
-        if (depth > 10_000) {
-            throw new IllegalStateException("node hierarchy too deep (a cycle?)");
+                              boolean[] seen) {
+        Map<String, Object> n = (Map<String, Object>) at(nodes, index, "a scene or child node", "nodes");
+        if (seen[index]) {
+            throw new IllegalStateException("nodes[" + index + "] is reached twice: it has two parents or is in a cycle");
         }
-        Map<String, Object> n = (Map<String, Object>) nodes.get(index);
+        seen[index] = true;
         if (n.get("name") instanceof String s) {
             names.add(s);
         }
         double[] m = mul(parent, local(n));
         if (n.get("mesh") instanceof Number mi) {
-            Map<String, Object> mesh = (Map<String, Object>) meshes.get(mi.intValue());
+            Map<String, Object> mesh = (Map<String, Object>) at(meshes, mi.intValue(), "nodes[" + index + "] mesh", "meshes");
             for (Object po : list(mesh, "primitives")) {
                 Map<String, Object> p = (Map<String, Object>) po;
                 Map<String, Object> attrs = (Map<String, Object>) p.get("attributes");
-                Map<String, Object> pa = (Map<String, Object>) accessors.get(((Number) attrs.get("POSITION")).intValue());
+                Map<String, Object> pa = (Map<String, Object>) at(accessors, ((Number) attrs.get("POSITION")).intValue(),
+                        "meshes[" + mi.intValue() + "] POSITION", "accessors");
                 int mode = p.get("mode") instanceof Number md ? md.intValue() : 4;
                 if (mode == 4) {
                     long count = p.get("indices") instanceof Number ii
-                            ? ((Number) ((Map<String, Object>) accessors.get(ii.intValue())).get("count")).longValue()
+                            ? ((Number) ((Map<String, Object>) at(accessors, ii.intValue(),
+                                    "meshes[" + mi.intValue() + "] indices", "accessors")).get("count")).longValue()
                             : ((Number) pa.get("count")).longValue();
                     triangles[0] += count / 3;
                 }
@@ -266,8 +272,17 @@ public record GlbFile(Origin origin, List<String> namedNodes, long triangleCount
             }
         }
         for (Object c : list(n, "children")) {
-            visit(nodes, meshes, accessors, ((Number) c).intValue(), m, names, triangles, min, max, depth + 1);
+            visit(nodes, meshes, accessors, ((Number) c).intValue(), m, names, triangles, min, max, seen);
         }
+    }
+
+    /** {@code list.get(i)}, or a message naming what referred to a missing entry. */
+    private static Object at(List<Object> list, int i, String referrer, String array) {
+        if (i < 0 || i >= list.size()) {
+            throw new IllegalStateException(referrer + ": " + array + "[" + i + "] does not exist (" + list.size()
+                    + " defined)");
+        }
+        return list.get(i);
     }
 
     @SuppressWarnings("unchecked")

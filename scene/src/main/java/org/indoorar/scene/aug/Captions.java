@@ -43,7 +43,8 @@ public final class Captions {
         t.setColor(color);
         t.setText(text);
         t.setQueueBucket(Bucket.Transparent);
-        float w = t.getLineWidth();
+        // A little slack: a box exactly as wide as the text wraps some texts ("MB") onto two lines.
+        float w = t.getLineWidth() + 0.05f * t.getLineHeight();
         float h = t.getHeight();
         t.setBox(new Rectangle(-w / 2, h / 2, w, h));
         t.setAlignment(BitmapFont.Align.Center);

@@ -14,7 +14,11 @@ import javax.imageio.ImageIO;
 import org.indoorar.config.geom.Vec3;
 import org.indoorar.gltf.GlbFile;
 import org.indoorar.scene.graph.Branch;
+import org.indoorar.scene.aug.BuildingNames;
+import org.indoorar.scene.aug.CaptionControl;
 import org.indoorar.scene.graph.GlbLoader;
+import org.indoorar.scene.graph.LoadedModel;
+import org.indoorar.scene.graph.ModelViewpoint;
 import org.indoorar.scene.graph.SceneGraph;
 import org.indoorar.scene.graph.SiteFrame;
 
@@ -41,13 +45,22 @@ public final class ModelSnapshot {
             r.run(() -> {
                 try {
                     SceneGraph scene = new SceneGraph(site, r.app().getAssetManager());
-                    scene.load(new GlbLoader(r.app().getAssetManager()), glb);
+                    LoadedModel model = scene.load(new GlbLoader(r.app().getAssetManager()), glb);
                     scene.setStyle(Branch.MODEL, req.style());
                     scene.update(0);
                     SceneViewState view = new SceneViewState(scene, false);
                     view.setBackground(new ColorRGBA(0.85f, 0.88f, 0.92f, 1));
                     r.app().getStateManager().attach(view);
-                    aim(r.app().getCamera(), scene, site, req);
+                    if (req.viewpoint() != null) {
+                        fromViewpoint(r.app().getCamera(), scene, model, req);
+                    } else {
+                        aim(r.app().getCamera(), scene, site, req);
+                    }
+                    if (req.buildingNames()) {
+                        new BuildingNames(scene, r.app().getAssetManager(), r.app().getCamera(), 3f,
+                                CaptionControl.thesisMinimumPixels(req.height())).setShown(true);
+                        scene.update(0);
+                    }
                 } catch (IOException e) {
                     failure[0] = e;
                 }
@@ -58,6 +71,24 @@ public final class ModelSnapshot {
             r.capture(); // let the states initialise and the first frame settle
             return r.capture();
         }
+    }
+
+    private static void fromViewpoint(Camera cam, SceneGraph scene, LoadedModel model, SnapshotRequest req)
+            throws IOException {
+        ModelViewpoint v = model.viewpoints().stream().filter(x -> x.name().equals(req.viewpoint())).findFirst()
+                .orElseThrow(() -> new IOException(model.file() + ": no viewpoint named '" + req.viewpoint() + "'"
+                        + (model.viewpoints().isEmpty() ? " (the model has none)" : "; it has "
+                        + model.viewpoints().stream().map(ModelViewpoint::name).toList())));
+        scene.update(0);
+        BoundingVolume bv = scene.model().getWorldBound();
+        float far = 1000;
+        if (bv instanceof BoundingBox b) {
+            far = Math.max(100, b.distanceToEdge(v.location()) + 4 * b.getExtent(null).length());
+        }
+        float fov = Float.isNaN(v.yfov()) ? (float) req.fovYDegrees() : (float) Math.toDegrees(v.yfov());
+        cam.setFrustumPerspective(fov, req.width() / (float) req.height(), 0.05f, far);
+        cam.setLocation(v.location());
+        cam.setRotation(v.rotation());
     }
 
     private static void aim(Camera cam, SceneGraph scene, SiteFrame site, SnapshotRequest req) {

@@ -286,6 +286,12 @@ class GlbSceneReaderTest {
                 .hasMessageContaining("bad-index.glb").hasMessageContaining("meshes[0]")
                 .hasMessageContaining("index 7 for 3 vertices");
 
+        Path cycle = RawGlb.write(dir.resolve("cycle.glb"),
+                RawGlb.triangleJson("[{\"name\":\"A\",\"children\":[1]},{\"name\":\"B\",\"children\":[0]}]", ""),
+                RawGlb.triangle(0, 1, 2));
+        assertThatThrownBy(() -> new GlbLoader(assets).load(cycle)).isInstanceOf(IOException.class)
+                .hasMessageContaining("cycle.glb").hasMessageContaining("nodes[0]").hasMessageContaining("cycle");
+
         Path shortBin = RawGlb.write(dir.resolve("short.glb"),
                 RawGlb.triangleJson("[{\"name\":\"T\",\"mesh\":0}]", ""), RawGlb.triangle(0, 1, 2).limit(40));
         assertThatThrownBy(() -> new GlbLoader(assets).load(shortBin)).isInstanceOf(IOException.class)
@@ -294,6 +300,6 @@ class GlbSceneReaderTest {
         Path noMesh = RawGlb.write(dir.resolve("no-mesh.glb"),
                 RawGlb.triangleJson("[{\"name\":\"T\",\"mesh\":4}]", ""), RawGlb.triangle(0, 1, 2));
         assertThatThrownBy(() -> new GlbLoader(assets).load(noMesh)).isInstanceOf(IOException.class)
-                .hasMessageContaining("no-mesh.glb").hasMessageContainingAll("4", "1");
+                .hasMessageContaining("no-mesh.glb").hasMessageContaining("nodes[0] mesh: meshes[4] does not exist (1 defined)");
     }
 }

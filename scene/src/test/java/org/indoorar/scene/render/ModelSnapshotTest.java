@@ -59,4 +59,30 @@ class ModelSnapshotTest {
         assertThat(GlTestSupport.rgb(img, 32, 24)).containsExactly(255, 0, 0);
         assertThatThrownBy(() -> ModelSnapshot.render(dir.resolve("none.glb"), req)).isInstanceOf(IOException.class);
     }
+
+    @Test
+    void rendersFromAViewpointOfTheConvertedVrml() throws Exception {
+        // A red box 5 m north of the origin and a green one 5 m east; the viewpoint "East" looks east.
+        Path wrl = dir.resolve("views.wrl");
+        Files.writeString(wrl, """
+                #VRML V2.0 utf8
+                DEF North Transform { translation 0 1.5 -5 children Shape {
+                  appearance Appearance { material Material { diffuseColor 1 0 0 } } geometry Box { size 2 2 2 } } }
+                DEF East Transform { translation 5 1.5 0 children Shape {
+                  appearance Appearance { material Material { diffuseColor 0 1 0 } } geometry Box { size 2 2 2 } } }
+                DEF LookNorth Viewpoint { position 0 1.5 0 orientation 0 1 0 0 fieldOfView 0.6 }
+                DEF LookEast Viewpoint { position 0 1.5 0 orientation 0 1 0 -1.5707963 fieldOfView 0.6 }
+                """);
+        Path glb = dir.resolve("views.glb");
+        org.indoorar.scene.vrml.VrmlToGltf.convert(wrl, glb, org.indoorar.scene.vrml.ConvertOptions.defaults());
+        SnapshotRequest base = new SnapshotRequest(64, 48, null, null, 50, DisplayStyle.DEFAULT.withLit(false));
+        BufferedImage north = renderOrSkip(glb, base.withViewpoint("LookNorth"));
+        BufferedImage east = renderOrSkip(glb, base.withViewpoint("LookEast"));
+        GlTestSupport.save(east, "snapshot-viewpoint-east");
+        assertThat(GlTestSupport.rgb(north, 32, 24)).containsExactly(255, 0, 0);
+        assertThat(GlTestSupport.rgb(east, 32, 24)).containsExactly(0, 255, 0);
+        assertThatThrownBy(() -> ModelSnapshot.render(glb, base.withViewpoint("Roof")))
+                .isInstanceOf(IOException.class).hasMessageContaining("no viewpoint named 'Roof'")
+                .hasMessageContaining("LookNorth").hasMessageContaining("LookEast");
+    }
 }

@@ -23,9 +23,9 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar render MODEL.glb OUT.png}: a picture of a model from a viewpoint. */
 @Command(name = "render", mixinStandardHelpOptions = true,
-        description = {"Render a .glb offscreen (OpenGL; under Xvfb on a headless machine) to a PNG.",
-                "Without --eye the whole model is framed from the south-west, above.",
-                "World points are E,N,H in metres in the model's CRS."})
+        description = {"Render a .glb offscreen (OpenGL; under Xvfb on a headless machine) to a PNG. "
+                + "Without --eye or --viewpoint the whole model is framed from the south-west, above. "
+                + "World points are E,N,H in metres in the model's CRS."})
 public final class RenderCommand implements Callable<Integer> {
 
     @Parameters(index = "0", paramLabel = "MODEL.glb", description = "The glTF binary.")
@@ -57,6 +57,14 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = "--unlit", description = "Flat colours, lights off.")
     boolean unlit;
 
+    @Option(names = "--viewpoint", paramLabel = "NAME",
+            description = "Render from one of the model's viewpoints (a VRML Viewpoint's DEF name or description), "
+                    + "with its field of view; 'model info' lists them.")
+    String viewpoint;
+
+    @Option(names = "--building-names", description = "Show each building's name above its roof (GIS campus models).")
+    boolean buildingNames;
+
     @Spec
     CommandSpec spec;
 
@@ -75,7 +83,8 @@ public final class RenderCommand implements Callable<Integer> {
                 default -> throw new IllegalArgumentException("--mode: expected solid, wireframe or points, got '" + mode + "'");
             };
             DisplayStyle style = new DisplayStyle(m, transparency, !unlit, 3);
-            req = new SnapshotRequest(wh[0], wh[1], point("--eye", eye), point("--look-at", lookAt), fov, style);
+            req = new SnapshotRequest(wh[0], wh[1], point("--eye", eye), point("--look-at", lookAt), fov, style,
+                    viewpoint, buildingNames);
         } catch (IllegalArgumentException e) {
             throw new UserError(e.getMessage(), e);
         }

@@ -55,6 +55,24 @@ public final class ModelInfoCommand implements Callable<Integer> {
                     or.easting() + a[0], or.easting() + b[0], or.northing() - b[2], or.northing() - a[2],
                     or.height() + a[1], or.height() + b[1]));
         }
+        java.util.List<GlbFile.CameraNode> cams;
+        try {
+            cams = g.cameras();
+        } catch (IllegalStateException e) {
+            throw new UserError(file + ": " + e.getMessage(), e);
+        }
+        o.println("viewpoints: " + cams.size() + (cams.isEmpty() ? "" : " (render --viewpoint NAME)"));
+        for (GlbFile.CameraNode c : cams) {
+            double[] p = c.position();
+            // the camera looks down its local -Z: the world heading of that axis, clockwise from north
+            double[] q = c.rotation();
+            double fx = -(2 * (q[0] * q[2] + q[1] * q[3]));
+            double fz = -(1 - 2 * (q[0] * q[0] + q[1] * q[1]));
+            double heading = (Math.toDegrees(Math.atan2(fx, -fz)) + 360) % 360;
+            o.println(String.format(Locale.ROOT, "  %s: at E %.3f, N %.3f, H %.3f, heading %.1f deg, field of view %.1f deg",
+                    c.name() == null ? "(unnamed)" : c.name(), or.easting() + p[0], or.northing() - p[2],
+                    or.height() + p[1], heading, Math.toDegrees(c.yfov())));
+        }
         o.println("named nodes: " + g.namedNodes().size());
         for (String n : g.namedNodes()) {
             o.println("  " + n);

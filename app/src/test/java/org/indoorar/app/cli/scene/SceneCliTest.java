@@ -37,6 +37,23 @@ class SceneCliTest {
     }
 
     @Test
+    void infoListsTheViewpointsWithPlaceHeadingAndFieldOfView() throws Exception {
+        Path wrl = dir.resolve("views.wrl");
+        Files.writeString(wrl, """
+                #VRML V2.0 utf8
+                DEF Box1 Shape { geometry Box { size 1 1 1 } }
+                DEF Entrance Viewpoint { position 2 1.6 -3 orientation 0 1 0 -1.5707963 fieldOfView 0.785398 }
+                """);
+        Path glb = dir.resolve("views.glb");
+        assertThat(CliRun.of("convert", wrl.toString(), glb.toString()).exitCode()).isZero();
+        CliRun info = CliRun.of("model", "info", glb.toString());
+        assertThat(info.exitCode()).as(info.err()).isZero();
+        // VRML (2, 1.6, -3) is world E 2, N 3, H 1.6; turned -90 degrees about up it looks east
+        assertThat(info.out()).contains("viewpoints: 1 (render --viewpoint NAME)")
+                .contains("  Entrance: at E 2.000, N 3.000, H 1.600, heading 90.0 deg, field of view 45.0 deg");
+    }
+
+    @Test
     void badVrmlExitsTwoWithThePlace() throws Exception {
         Path wrl = dir.resolve("bad.wrl");
         Files.writeString(wrl, "#VRML V2.0 utf8\nShape { geometry Box { size 1 1 } }\n");
