@@ -57,8 +57,8 @@ public final class SceneGraph {
         roots.put(Branch.AUGMENTATION, new Node("augmentation"));
         styles.put(Branch.MODEL, DisplayStyle.DEFAULT);
         styles.put(Branch.AUGMENTATION, DisplayStyle.DEFAULT);
-        // A sun from the south-west, above, and a weaker fill from the north-east so no wall is
-        // black (PBR materials ignore ambient light); the ambient serves Phong materials.
+        // An ambient for the faces no light reaches, a sun from the south-west, above, and a weaker
+        // fill from the north-east so walls facing away from the sun are still modelled.
         lights.add(new AmbientLight(ColorRGBA.White.mult(0.3f)));
         lights.add(new DirectionalLight(new Vector3f(0.4f, -1f, -0.3f).normalizeLocal(), ColorRGBA.White.mult(1.2f)));
         lights.add(new DirectionalLight(new Vector3f(-0.5f, -0.4f, 0.6f).normalizeLocal(), ColorRGBA.White.mult(0.5f)));
@@ -160,7 +160,12 @@ public final class SceneGraph {
         return lightsOn;
     }
 
-    /** Switches the scene's default lights on or off (lit materials then show only their emission). */
+    /**
+     * Switches the scene's default lights (ambient, sun and fill) on or off. With them off, lit surfaces
+     * show only the lights the models bring (KHR_lights_punctual), so they are dark where there are
+     * none; lines, points and unlit styles are not affected. For a flat, unlit look use
+     * {@link DisplayStyle#withLit(boolean) DisplayStyle.withLit(false)}.
+     */
     public void setLightsOn(boolean on) {
         if (on == lightsOn) {
             return;
