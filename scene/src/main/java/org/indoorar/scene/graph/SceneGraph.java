@@ -59,9 +59,9 @@ public final class SceneGraph {
         styles.put(Branch.AUGMENTATION, DisplayStyle.DEFAULT);
         // An ambient for the faces no light reaches, a sun from the south-west, above, and a weaker
         // fill from the north-east so walls facing away from the sun are still modelled.
-        lights.add(new AmbientLight(ColorRGBA.White.mult(0.3f)));
-        lights.add(new DirectionalLight(new Vector3f(0.4f, -1f, -0.3f).normalizeLocal(), ColorRGBA.White.mult(1.2f)));
-        lights.add(new DirectionalLight(new Vector3f(-0.5f, -0.4f, 0.6f).normalizeLocal(), ColorRGBA.White.mult(0.5f)));
+        lights.add(new AmbientLight(ColorRGBA.White.mult(0.4f)));
+        lights.add(new DirectionalLight(new Vector3f(0.4f, -1f, -0.3f).normalizeLocal(), ColorRGBA.White.mult(0.9f)));
+        lights.add(new DirectionalLight(new Vector3f(-0.5f, -0.4f, 0.6f).normalizeLocal(), ColorRGBA.White.mult(0.35f)));
         for (Node n : roots.values()) {
             lights.forEach(n::addLight);
         }

@@ -9,6 +9,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import org.indoorar.gltf.GlbFile;
+import org.joml.Matrix4d;
+import org.joml.Vector3d;
 
 /**
  * Test helper: everything a .glb draws, in the site frame. It reads the BIN chunk, walks the
@@ -48,16 +50,16 @@ final class GlbGeometry {
         }
         Map<String, Object> scene = (Map<String, Object>) scenes.get(0);
         for (Object r : list(scene.get("nodes"))) {
-            visit(json, nodes, bb, binStart, ((Number) r).intValue(), identity(), out);
+            visit(json, nodes, bb, binStart, ((Number) r).intValue(), new Matrix4d(), out);
         }
         return out;
     }
 
     @SuppressWarnings("unchecked")
     private static void visit(Map<String, Object> json, List<Object> nodes, ByteBuffer bb, int bin, int index,
-                              double[] parent, List<Drawn> out) {
+                              Matrix4d parent, List<Drawn> out) {
         Map<String, Object> n = (Map<String, Object>) nodes.get(index);
-        double[] m = mul(parent, local(n));
+        Matrix4d m = new Matrix4d(parent).mul(local(n));
         if (n.get("mesh") instanceof Number mi) {
             Map<String, Object> mesh = (Map<String, Object>) list(json.get("meshes")).get(mi.intValue());
             for (Object po : list(mesh.get("primitives"))) {
@@ -74,13 +76,12 @@ final class GlbGeometry {
                     }
                 }
                 double[] xyz = new double[idx.length * 3];
+                Vector3d v = new Vector3d();
                 for (int i = 0; i < idx.length; i++) {
-                    double x = pos[idx[i] * 3];
-                    double y = pos[idx[i] * 3 + 1];
-                    double z = pos[idx[i] * 3 + 2];
-                    xyz[i * 3] = m[0] * x + m[4] * y + m[8] * z + m[12];
-                    xyz[i * 3 + 1] = m[1] * x + m[5] * y + m[9] * z + m[13];
-                    xyz[i * 3 + 2] = m[2] * x + m[6] * y + m[10] * z + m[14];
+                    m.transformPosition(v.set(pos[idx[i] * 3], pos[idx[i] * 3 + 1], pos[idx[i] * 3 + 2]));
+                    xyz[i * 3] = v.x;
+                    xyz[i * 3 + 1] = v.y;
+                    xyz[i * 3 + 2] = v.z;
                 }
                 int mode = p.get("mode") instanceof Number md ? md.intValue() : 4;
                 int mat = p.get("material") instanceof Number mt ? mt.intValue() : -1;
@@ -132,30 +133,12 @@ final class GlbGeometry {
         return o instanceof List<?> l ? (List<Object>) l : List.of();
     }
 
-    private static double[] identity() {
-        return new double[] {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-    }
-
-    /** The node's local matrix (T R S), column-major. */
-    private static double[] local(Map<String, Object> n) {
+    /** The node's local matrix, T R S (in double, as the node stores it). */
+    private static Matrix4d local(Map<String, Object> n) {
         double[] t = vec(n.get("translation"), new double[] {0, 0, 0});
         double[] q = vec(n.get("rotation"), new double[] {0, 0, 0, 1});
         double[] s = vec(n.get("scale"), new double[] {1, 1, 1});
-        double x = q[0];
-        double y = q[1];
-        double z = q[2];
-        double w = q[3];
-        double[] r = {
-            1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w), 0,
-            2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w), 0,
-            2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y), 0,
-            t[0], t[1], t[2], 1};
-        for (int c = 0; c < 3; c++) {
-            for (int k = 0; k < 3; k++) {
-                r[c * 4 + k] *= s[c];
-            }
-        }
-        return r;
+        return new Matrix4d().translationRotateScale(t[0], t[1], t[2], q[0], q[1], q[2], q[3], s[0], s[1], s[2]);
     }
 
     private static double[] vec(Object o, double[] dflt) {
@@ -169,17 +152,4 @@ final class GlbGeometry {
         return v;
     }
 
-    private static double[] mul(double[] a, double[] b) {
-        double[] r = new double[16];
-        for (int c = 0; c < 4; c++) {
-            for (int row = 0; row < 4; row++) {
-                double s = 0;
-                for (int k = 0; k < 4; k++) {
-                    s += a[k * 4 + row] * b[c * 4 + k];
-                }
-                r[c * 4 + row] = s;
-            }
-        }
-        return r;
-    }
 }
