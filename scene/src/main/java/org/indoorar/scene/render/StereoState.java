@@ -69,7 +69,8 @@ public final class StereoState extends BaseAppState {
         /**
          * The eye filled, square pixels: the frustum's extent along the eye's shorter side kept,
          * the other cropped about the frame's centre (for a half-width eye: the full height and
-         * the middle half of the frame's columns, the old symmetric eyes' view of a centred frame).
+         * the middle half of the frame's columns, as symmetric eyes with the video camera's
+         * vertical field of view show a centred frame).
          */
         FILL,
         /**
@@ -92,6 +93,7 @@ public final class StereoState extends BaseAppState {
     private Camera left;
     private Camera right;
     private ColorRGBA background;
+    private boolean laidOut;
     private VideoBackgroundState video;
     private boolean videoShown;
 
@@ -184,6 +186,7 @@ public final class StereoState extends BaseAppState {
         Camera main = app.getCamera();
         left = main.clone();
         right = main.clone();
+        laidOut = false;
         left.setViewPort(0f, 0.5f, 0f, 1f);
         right.setViewPort(0.5f, 1f, 0f, 1f);
         RenderManager rm = app.getRenderManager();
@@ -266,6 +269,7 @@ public final class StereoState extends BaseAppState {
             Vector3f at = main.getLocation().add(main.getLeft().mult(sign * eyeSeparation / 2));
             eye.setFrame(at, main.getRotation());
         }
+        laidOut = true;
         VideoBackgroundState v = getStateManager().getState(VideoBackgroundState.class);
         if (v != video) {
             if (video != null) {
@@ -333,13 +337,15 @@ public final class StereoState extends BaseAppState {
     /**
      * The horizontal focal length of an eye, in pixels of a window {@code height} pixels high:
      * from the fixed field of view, or, while the eyes follow the application camera, from the
-     * eyes' frusta as last laid out (the state must have been updated once). Perspective eyes only.
+     * eyes' frusta as last laid out (the state must have been updated once; a later change of
+     * framing or of the application camera's frustum shows after the next update). Perspective
+     * eyes only.
      */
     public float eyeFocalPixels(int height) {
         if (!followsMainCamera()) {
             return height / (2 * FastMath.tan(fovYDegrees * FastMath.DEG_TO_RAD / 2));
         }
-        if (left == null || left.getHeight() <= 0) {
+        if (!laidOut) {
             throw new IllegalStateException("the eyes follow the application camera and have not been laid out yet");
         }
         float widthPixels = height * (float) left.getWidth() / left.getHeight() * (left.getViewPortRight() - left.getViewPortLeft());
