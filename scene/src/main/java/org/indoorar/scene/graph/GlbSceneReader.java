@@ -296,6 +296,9 @@ final class GlbSceneReader {
         if (ElementIds.own(out) != null) {
             elementIds.add(ElementIds.own(out));
         }
+        if (out.getUserData(TEXT_EXTRA) instanceof Map<?, ?> text) {
+            out.attachChild(text(text, where("nodes", index)));
+        }
         if (n.get("mesh") != null) {
             int mi = index(n.get("mesh"), meshes.size(), where("nodes", index) + " mesh");
             List<Object> prims = list(map(meshes.get(mi)), "primitives");
@@ -326,6 +329,66 @@ final class GlbSceneReader {
             out.attachChild(node(index(c, nodes.size(), where("nodes", index) + " child"), seen, modelRoot, depth + 1));
         }
         return out;
+    }
+
+    /** The node extra of a VRML Text (written by the converter, {@code VrmlToGltf.TEXT_EXTRA}). */
+    static final String TEXT_EXTRA = "indoorar:text";
+
+    /** Name prefix of the Spatial drawing a node's text. */
+    static final String TEXT_NODE = "indoorar-text";
+
+    /**
+     * Draws a kept VRML Text with jME's bitmap font in the node's x-y plane, facing +z: each line's
+     * baseline {@code size * spacing} below the one before, the first on y = 0, justified at x = 0
+     * (BEGIN: starting there, MIDDLE: centred, END: ending there); lines stack upwards when
+     * topToBottom is false and are written backwards when leftToRight is. Family and style are
+     * not applied (one bitmap font), nor the minor justification.
+     */
+    private Node text(Map<?, ?> t, String what) throws IOException {
+        if (!(t.get("lines") instanceof List<?> lines) || !(t.get("size") instanceof Number size)
+                || !(size.doubleValue() > 0)) {
+            throw new IOException(what + ": " + TEXT_EXTRA + " needs lines and a positive size");
+        }
+        double spacing = t.get("spacing") instanceof Number sp ? sp.doubleValue() : 1;
+        String justify = t.get("justify") instanceof String j ? j : "BEGIN";
+        boolean leftToRight = !Boolean.FALSE.equals(t.get("leftToRight"));
+        boolean topToBottom = !Boolean.FALSE.equals(t.get("topToBottom"));
+        ColorRGBA color = t.get("color") instanceof List<?> c && c.size() == 4
+                ? new ColorRGBA(floats(c)[0], floats(c)[1], floats(c)[2], floats(c)[3]) : ColorRGBA.White.clone();
+        com.jme3.font.BitmapFont font = assets.loadFont("Interface/Fonts/Default.fnt");
+        com.jme3.font.BitmapCharacterSet cs = font.getCharSet();
+        // The font's line height is the Text's size (VRML puts lines size x spacing apart), so capitals
+        // are about three quarters of it; the baseline is the foot of an "H".
+        float textSize = size.floatValue() * cs.getRenderedSize() / cs.getLineHeight();
+        float scale = textSize / cs.getRenderedSize();
+        com.jme3.font.BitmapCharacter h = cs.getCharacter('H');
+        float baseline = (h != null ? h.getYOffset() + h.getHeight() : cs.getBase()) * scale;
+        Node holder = new Node(TEXT_NODE + ":" + lines.get(0));
+        for (int i = 0; i < lines.size(); i++) {
+            String line = String.valueOf(lines.get(i));
+            if (!leftToRight) {
+                line = new StringBuilder(line).reverse().toString();
+            }
+            if (line.isEmpty()) {
+                continue;
+            }
+            com.jme3.font.BitmapText bt = new com.jme3.font.BitmapText(font);
+            bt.setSize(textSize);
+            bt.setColor(color);
+            bt.setText(line);
+            bt.setQueueBucket(Bucket.Transparent);
+            float w = bt.getLineWidth();
+            float x = switch (justify) {
+                case "MIDDLE" -> -w / 2;
+                case "END" -> -w;
+                default -> 0;
+            };
+            // BitmapText hangs below its origin: lift it by the font's baseline so the baseline is at y
+            float y = (float) ((topToBottom ? -i : i) * size.doubleValue() * spacing) + baseline;
+            bt.setLocalTranslation(x, y, 0);
+            holder.attachChild(bt);
+        }
+        return holder;
     }
 
     private Transform transform(Map<String, Object> n, int index) throws IOException {

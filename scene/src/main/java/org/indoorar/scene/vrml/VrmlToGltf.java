@@ -104,6 +104,7 @@ public final class VrmlToGltf {
     private long triangles;
     private long segments;
     private long pointCount;
+    private int texts;
     private final List<String> named = new ArrayList<>();
 
     /** A glTF node being assembled. */
@@ -200,7 +201,7 @@ public final class VrmlToGltf {
 
     private ConversionReport report() {
         return new ConversionReport(triangles, segments, pointCount, shapes.size(), List.copyOf(named),
-                new double[] {ox, oy, oz}, List.copyOf(warnings));
+                new double[] {ox, oy, oz}, List.copyOf(warnings), texts);
     }
 
     private GltfBuilder build(VrmlScene scene) throws IOException, VrmlException {
@@ -604,6 +605,10 @@ public final class VrmlToGltf {
         }
         VrmlNode app = shape.node("appearance");
         String name = shape.defName() != null ? shape.defName() : geom.defName();
+        if (geom.typeName().equals("Text")) {
+            text(si, geom, app, name);
+            return;
+        }
         ShareKey key = shareKey(si);
         if (key != null && shareableUses.getOrDefault(key, 0) > 1) {
             sharedUse(si, key, name);
@@ -660,6 +665,65 @@ public final class VrmlToGltf {
         si.parent().children.add(node);
     }
 
+    /** Key of the glTF node extra holding a VRML Text (see {@link #text}). */
+    public static final String TEXT_EXTRA = "indoorar:text";
+
+    /**
+     * A Text geometry: glTF has no text, so the text itself is kept as the node extra
+     * {@link #TEXT_EXTRA} (the lines, the font size and spacing, the justification, the family and
+     * style, and the colour from the Material), on a node carrying the Shape's transform. The text
+     * lies in that node's x-y plane, facing +z, the first line's baseline on y = 0, as in VRML.
+     * IndoorAR's .glb reader draws it; other glTF viewers see an empty node.
+     */
+    private void text(ShapeInstance si, VrmlNode geom, VrmlNode app, String name) {
+        List<String> lines = geom.strings("string");
+        if (lines.isEmpty() || lines.stream().allMatch(String::isEmpty)) {
+            return;
+        }
+        double[][] rs = decompose(si.m());
+        if (rs == null) {
+            warnings.add(new VrmlWarning(geom.pos(), "Text under a sheared or zero scale is left out"));
+            return;
+        }
+        VrmlNode fs = geom.node("fontStyle");
+        Map<String, Object> t = new LinkedHashMap<>();
+        t.put("lines", List.copyOf(lines));
+        t.put("size", fs == null ? 1.0 : fs.number("size", 1));
+        t.put("spacing", fs == null ? 1.0 : fs.number("spacing", 1));
+        List<String> justify = fs == null ? List.of() : fs.strings("justify");
+        String major = justify.isEmpty() ? "BEGIN" : justify.get(0);
+        t.put("justify", major.equals("FIRST") ? "BEGIN" : major);
+        t.put("family", fs == null || fs.strings("family").isEmpty() ? "SERIF" : fs.strings("family").get(0));
+        t.put("style", fs == null ? "PLAIN" : fs.string("style", "PLAIN"));
+        t.put("leftToRight", fs == null || fs.bool("leftToRight", true));
+        t.put("topToBottom", fs == null || fs.bool("topToBottom", true));
+        VrmlNode mat = app == null ? null : app.node("material");
+        double[] c = mat == null ? new double[] {1, 1, 1} : mat.vec("diffuseColor", 0.8, 0.8, 0.8);
+        if (mat != null && mat.has("emissiveColor")) {
+            double[] e = mat.vec("emissiveColor", 0, 0, 0);
+            if (e[0] + e[1] + e[2] > c[0] + c[1] + c[2]) {
+                c = e; // text drawn in its emissive colour, as browsers light it
+            }
+        }
+        double alpha = mat == null ? 1 : 1 - mat.number("transparency", 0);
+        t.put("color", List.of(c[0], c[1], c[2], alpha));
+        if (geom.has("length") || geom.has("maxExtent")) {
+            warnOnce("Text.length", geom.pos(), "Text length and maxExtent are not applied");
+        }
+        Vector3d p = si.m().getTranslation(new Vector3d());
+        TNode node = new TNode(name);
+        node.translation = new double[] {p.x - ox, p.y - oy, p.z - oz};
+        if (rs[0][0] != 0 || rs[0][1] != 0 || rs[0][2] != 0) {
+            node.rotation = rs[0];
+        }
+        if (rs[1][0] != 1 || rs[1][1] != 1 || rs[1][2] != 1) {
+            node.scale = rs[1];
+        }
+        node.extras = Map.of(TEXT_EXTRA, t);
+        texts++;
+        si.parent().children.add(node);
+    }
+
     private void count(Primitive prim) {
         switch (prim.mode()) {
             case TRIANGLES -> triangles += prim.elementCount();
@@ -676,10 +740,6 @@ public final class VrmlToGltf {
                         faces(geom, app, frame);
                 case "IndexedLineSet" -> lines(geom, app, frame);
                 case "PointSet" -> points(geom, app, frame);
-                case "Text" -> {
-                    warnOnce("Text", geom.pos(), "Text is not converted (no font geometry)");
-                    yield null;
-                }
                 default -> {
                     warnOnce("geom:" + geom.typeName(), geom.pos(), geom.typeName() + " is not a geometry node");
                     yield null;

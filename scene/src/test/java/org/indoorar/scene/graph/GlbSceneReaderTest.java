@@ -200,14 +200,24 @@ class GlbSceneReaderTest {
         return true;
     }
 
+    /** Vertices of the meshes (not of the text the own reader draws for kept VRML Text, which jME does not). */
     private static long vertexCount(Spatial root) {
         long[] n = {0};
         root.depthFirstTraversal(s -> {
-            if (s instanceof Geometry g) {
+            if (s instanceof Geometry g && !underText(g)) {
                 n[0] += g.getMesh().getVertexCount();
             }
         });
         return n[0];
+    }
+
+    private static boolean underText(Spatial s) {
+        for (Spatial p = s; p != null; p = p.getParent()) {
+            if (p.getName() != null && p.getName().startsWith(GlbSceneReader.TEXT_NODE)) {
+                return true;
+            }
+        }
+        return false;
     }
 
     @Test

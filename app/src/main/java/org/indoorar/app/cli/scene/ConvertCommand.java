@@ -73,8 +73,9 @@ public final class ConvertCommand implements Callable<Integer> {
         }
         double s = (System.nanoTime() - t0) / 1e9;
         PrintWriter o = spec.commandLine().getOut();
-        o.printf("%s: %d triangles, %d line segments, %d points, %d shapes, %d named nodes, origin %s,%s,%s (%.2f s)%n",
-                out, r.triangles(), r.segments(), r.points(), r.shapes(), r.namedNodes().size(),
+        o.printf("%s: %d triangles, %d line segments, %d points, %d shapes%s, %d named nodes, origin %s,%s,%s (%.2f s)%n",
+                out, r.triangles(), r.segments(), r.points(), r.shapes(),
+                r.texts() == 0 ? "" : " (" + r.texts() + (r.texts() == 1 ? " text)" : " texts)"), r.namedNodes().size(),
                 plain(r.origin()[0]), plain(r.origin()[1]), plain(r.origin()[2]), s);
         o.flush();
         err.flush();
