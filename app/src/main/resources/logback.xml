@@ -1,11 +1,20 @@
 <configuration>
-  <!-- Tools print their results on stdout; the log goes to stderr, warnings and above unless
-       -Dindoorar.log=debug (or info) is given. -->
+  <!-- Tools print their results on stdout; the log goes to stderr: warnings and above, unless
+       the tool is given verbose (info), or -Dindoorar.log=LEVEL / INDOORAR_LOG=LEVEL is set
+       (debug, info, warn, error). java.util.logging (jMonkeyEngine, LWJGL) is routed here by
+       org.indoorar.app.cli.Logging; the propagator below keeps its levels in step with these,
+       so records that would be dropped are never built. -->
+  <contextListener class="ch.qos.logback.classic.jul.LevelChangePropagator">
+    <resetJUL>true</resetJUL>
+  </contextListener>
   <appender name="STDERR" class="ch.qos.logback.core.ConsoleAppender">
     <target>System.err</target>
     <encoder><pattern>%-5level %logger{20}: %msg%n</pattern></encoder>
   </appender>
-  <root level="${indoorar.log:-warn}">
+  <!-- jME's asset configuration names audio loaders (Ogg) that are not on the class path: the
+       application has no audio, so "Cannot find loader ..." says nothing a user can act on. -->
+  <logger name="com.jme3.asset.AssetConfig" level="error"/>
+  <root level="${indoorar.log:-${INDOORAR_LOG:-warn}}">
     <appender-ref ref="STDERR"/>
   </root>
 </configuration>

@@ -1,22 +1,33 @@
 package org.indoorar.app.cli;
 
+import java.awt.AWTError;
 import java.io.PrintWriter;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Model.UsageMessageSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.ParseResult;
+import picocli.CommandLine.ScopeType;
 
 /**
  * The {@code indoorar} command line: one subcommand per tool, each a thin layer over a module's API.
  *
  * <p>To add a tool, write a picocli {@code @Command} class in this package (or a subpackage) and
- * add it to {@code subcommands} below.
+ * add it to {@code subcommands} below. Descriptions are written as paragraphs, one array element
+ * each (picocli wraps them at 80 columns); an element of its own is a line kept as written, such
+ * as an example command, and starts with spaces.
  */
 @Command(name = "indoorar",
         mixinStandardHelpOptions = true,
         versionProvider = VersionProvider.class,
         description = {"IndoorAR: indoor video-based augmented reality for facility work.",
-                "Run a tool with --help to see its options."},
+                "",
+                "Run 'indoorar TOOL --help' (or 'indoorar help TOOL') to see what a tool does and its options."},
+        footer = {"Exit codes: 0 done, 2 bad input or usage (the message names the file, and the line and "
+                + "column where there is one), 1 internal error."},
         subcommands = {
                 org.indoorar.app.cli.library.LibraryCommand.class,
                 org.indoorar.app.cli.configure.ConfigureCommand.class,
@@ -34,8 +45,15 @@ public final class IndoorArCli implements Runnable {
 
     private static final Logger LOG = LoggerFactory.getLogger(IndoorArCli.class);
 
+    /** The option that shows the libraries' informational log; every tool accepts it. */
+    static final String VERBOSE = "--verbose";
+
     @CommandLine.Spec
-    CommandLine.Model.CommandSpec spec;
+    CommandSpec spec;
+
+    @Option(names = VERBOSE, scope = ScopeType.INHERIT,
+            description = "Also log informational messages on stderr (jME's and LWJGL's among them).")
+    boolean verbose;
 
     @Override
     public void run() {
@@ -45,15 +63,75 @@ public final class IndoorArCli implements Runnable {
 
     /** Builds the command line with IndoorAR's error handling: exit 2 for bad input, 1 for bugs. */
     public static CommandLine create() {
+        Logging.init();
         CommandLine cl = new CommandLine(new IndoorArCli());
         cl.setExecutionExceptionHandler(IndoorArCli::handleExecutionException);
         cl.setParameterExceptionHandler(IndoorArCli::handleParameterException);
+        cl.setExecutionStrategy(IndoorArCli::execute);
+        layOut(cl);
         return cl;
     }
 
     /** Runs the command line and returns the exit code. */
     public static int run(String... args) {
         return create().execute(args);
+    }
+
+    /**
+     * The same help layout for every tool (blank lines between the description, the parameters
+     * and the options), and {@code --version} answering on every subcommand, not only the root.
+     */
+    private static void layOut(CommandLine cl) {
+        UsageMessageSpec u = cl.getCommandSpec().usageMessage();
+        u.descriptionHeading("%n").parameterListHeading("%nParameters:%n").optionListHeading("%nOptions:%n")
+                .commandListHeading("%nCommands:%n").footerHeading("%n");
+        if (cl.getCommandSpec().versionProvider() == null) {
+            cl.getCommandSpec().versionProvider(new VersionProvider());
+        }
+        cl.getSubcommands().values().forEach(IndoorArCli::layOut);
+    }
+
+    /**
+     * Runs the tool that was named, after setting up what it needs: the log's level
+     * ({@code --verbose}) and AWT's mode. A tool that is not an {@link OpenGlCommand} draws only
+     * offscreen, so it runs headless: with AWT's default, a {@code DISPLAY} that points to no X
+     * server makes the first Java2D drawing call fail, although no window is ever shown. An
+     * explicit {@code -Djava.awt.headless} is left as given. Errors (not exceptions) from a tool,
+     * such as a missing native library or memory running out, end in exit code 1 with a message.
+     */
+    private static int execute(ParseResult parseResult) {
+        ParseResult last = parseResult;
+        boolean verbose = parseResult.hasMatchedOption(VERBOSE);
+        while (last.hasSubcommand()) {
+            last = last.subcommand();
+            verbose |= last.hasMatchedOption(VERBOSE);
+        }
+        Logging.apply(verbose);
+        if (!(last.commandSpec().userObject() instanceof OpenGlCommand)
+                && System.getProperty("java.awt.headless") == null) {
+            System.setProperty("java.awt.headless", "true");
+        }
+        try {
+            return new CommandLine.RunLast().execute(parseResult);
+        } catch (Error e) {
+            CommandLine cmd = last.commandSpec().commandLine();
+            LOG.error("internal error in '{}'", cmd.getCommandName(), e);
+            PrintWriter err = cmd.getErr();
+            err.println(cmd.getCommandSpec().qualifiedName() + ": internal error: " + explain(e));
+            err.flush();
+            return ExitCodes.INTERNAL;
+        }
+    }
+
+    /** What to say about an Error, with what the user can do about it where there is something. */
+    static String explain(Error e) {
+        if (e instanceof OutOfMemoryError) {
+            return e + " (give Java more memory, e.g. INDOORAR_JAVA_OPTS=-Xmx8g)";
+        }
+        if (e instanceof AWTError) {
+            return e.getMessage() + " (unset DISPLAY, or point it to a running X server; the log above has the details)";
+        }
+        return e + " (this is a bug or a broken installation; the log above has the details)";
     }
 
     private static int handleExecutionException(Exception ex, CommandLine cmd,

@@ -8,6 +8,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
+import org.indoorar.app.cli.OpenGlCommand;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.config.geom.Vec3;
 import org.indoorar.scene.graph.DisplayMode;
@@ -26,7 +27,7 @@ import picocli.CommandLine.Spec;
         description = {"Render a .glb offscreen (OpenGL; under Xvfb on a headless machine) to a PNG. "
                 + "Without --eye or --viewpoint the whole model is framed from the south-west, above. "
                 + "World points are E,N,H in metres in the model's CRS."})
-public final class RenderCommand implements Callable<Integer> {
+public final class RenderCommand implements Callable<Integer>, OpenGlCommand {
 
     @Parameters(index = "0", paramLabel = "MODEL.glb", description = "The glTF binary.")
     Path model;

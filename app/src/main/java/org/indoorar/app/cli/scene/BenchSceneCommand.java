@@ -12,6 +12,7 @@ import java.time.ZoneOffset;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
+import org.indoorar.app.cli.OpenGlCommand;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.scene.bench.SceneBench;
 import org.indoorar.scene.bench.SceneBenchResult;
@@ -28,7 +29,7 @@ import picocli.CommandLine.Spec;
                 + "offscreen. Prints seconds, triangles per second, ms per pick, frames per second (software "
                 + "renderer: relative only) and heap.",
                 "With --write, also replaces the \"Scene\" section of a benchmarks markdown file."})
-public final class BenchSceneCommand implements Callable<Integer> {
+public final class BenchSceneCommand implements Callable<Integer>, OpenGlCommand {
 
     @Option(names = "--triangles", defaultValue = "1000000", paramLabel = "N",
             description = "Triangles in the generated floor (default: ${DEFAULT-VALUE})")
