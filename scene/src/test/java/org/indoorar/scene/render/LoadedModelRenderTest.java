@@ -76,7 +76,7 @@ class LoadedModelRenderTest {
         return out.toByteArray();
     }
 
-    /** Renders one .glb seen from (0, 0, 3) looking down -Z (glTF and jME axes agree at the origin). */
+    /** Renders one .glb from {@code eye} along {@code look}, in glTF coordinates of the model. */
     private static BufferedImage render(Path glb, DisplayStyle style, Vector3f eye, Vector3f look, String name) {
         r.run(() -> {
             SceneViewState old = r.app().getStateManager().getState(SceneViewState.class);
@@ -86,7 +86,9 @@ class LoadedModelRenderTest {
         });
         r.run(() -> {
             try {
-                SceneGraph scene = new SceneGraph(SiteFrame.of(ORIGIN), r.app().getAssetManager());
+                // the site frame at the model's own origin: glTF and jME axes agree at it
+                SceneGraph scene = new SceneGraph(SiteFrame.of(org.indoorar.gltf.GlbFile.read(glb).origin()),
+                        r.app().getAssetManager());
                 scene.load(new GlbLoader(r.app().getAssetManager()), glb);
                 scene.setStyle(Branch.MODEL, style);
                 SceneViewState view = new SceneViewState(scene, false);
@@ -145,5 +147,40 @@ class LoadedModelRenderTest {
         int[] c = rgb(img, W / 2, H / 2);
         assertThat(c[0]).as("red of " + List.of(c[0], c[1], c[2])).isGreaterThan(40);
         assertThat(c[0]).isGreaterThan(3 * c[1]).isGreaterThan(3 * c[2]);
+    }
+
+    @Test
+    void keptVrmlTextIsDrawnWhereVrmlPutsIt() throws Exception {
+        // "EXIT" in red, 0.5 m high, centred on (0, 0, 0), facing +z: seen from 3 m in front.
+        Path wrl = dir.resolve("exit.wrl");
+        Files.writeString(wrl, """
+                #VRML V2.0 utf8
+                DEF Exit_Sign Shape { appearance Appearance { material Material { diffuseColor 1 0 0 } }
+                  geometry Text { string "EXIT" fontStyle FontStyle { size 0.5 justify "MIDDLE" } } }
+                """);
+        Path glb = dir.resolve("exit.glb");
+        org.indoorar.scene.vrml.VrmlToGltf.convert(wrl, glb, org.indoorar.scene.vrml.ConvertOptions.defaults());
+        BufferedImage img = render(glb, DisplayStyle.DEFAULT.withLit(false), new Vector3f(0, 0.15f, 3),
+                new Vector3f(0, 0, -1), "vrml-text-exit");
+        int red = 0;
+        int left = W;
+        int right = 0;
+        int below = 0;
+        for (int y = 0; y < H; y++) {
+            for (int x = 0; x < W; x++) {
+                int[] c = rgb(img, x, y);
+                if (c[0] > 150 && c[1] < 80 && c[2] < 80) {
+                    red++;
+                    left = Math.min(left, x);
+                    right = Math.max(right, x);
+                    if (y > H / 2 + 12) {
+                        below++; // the baseline is 0.15 m below the eye: about 6 px under the centre row
+                    }
+                }
+            }
+        }
+        assertThat(red).as("red text pixels").isGreaterThan(100);
+        assertThat((left + right) / 2.0).as("centred").isCloseTo(W / 2.0, org.assertj.core.api.Assertions.within(3.0));
+        assertThat(below).as("nothing well below the baseline").isZero();
     }
 }
