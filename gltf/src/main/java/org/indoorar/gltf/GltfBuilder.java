@@ -351,33 +351,33 @@ public final class GltfBuilder {
             materialJson.add(mj);
         }
 
+        Pools pools = new Pools(bufferViews);
         List<Object> meshJson = new ArrayList<>();
         for (Mesh m : meshes) {
             List<Object> prims = new ArrayList<>();
             for (Primitive p : m.primitives()) {
                 Map<String, Object> attrs = new LinkedHashMap<>();
                 int n = p.vertexCount();
-                attrs.put("POSITION", addAccessor(accessors, addView(bufferViews, parts, offset,
-                        new FloatPart(p.positions()), ARRAY_BUFFER), FLOAT, n, "VEC3", minMax(p.positions())));
+                attrs.put("POSITION", pools.accessor(accessors, Pool.VEC3, new FloatPart(p.positions()), FLOAT, n,
+                        "VEC3", minMax(p.positions())));
                 if (p.normals() != null) {
-                    attrs.put("NORMAL", addAccessor(accessors, addView(bufferViews, parts, offset,
-                            new FloatPart(p.normals()), ARRAY_BUFFER), FLOAT, n, "VEC3", null));
+                    attrs.put("NORMAL", pools.accessor(accessors, Pool.VEC3, new FloatPart(p.normals()), FLOAT, n,
+                            "VEC3", null));
                 }
                 if (p.texcoords() != null) {
-                    attrs.put("TEXCOORD_0", addAccessor(accessors, addView(bufferViews, parts, offset,
-                            new FloatPart(p.texcoords()), ARRAY_BUFFER), FLOAT, n, "VEC2", null));
+                    attrs.put("TEXCOORD_0", pools.accessor(accessors, Pool.VEC2, new FloatPart(p.texcoords()), FLOAT,
+                            n, "VEC2", null));
                 }
                 if (p.colors() != null) {
-                    attrs.put("COLOR_0", addAccessor(accessors, addView(bufferViews, parts, offset,
-                            new FloatPart(p.colors()), ARRAY_BUFFER), FLOAT, n, "VEC4", null));
+                    attrs.put("COLOR_0", pools.accessor(accessors, Pool.VEC4, new FloatPart(p.colors()), FLOAT, n,
+                            "VEC4", null));
                 }
                 Map<String, Object> pj = new LinkedHashMap<>();
                 pj.put("attributes", attrs);
                 if (p.indices() != null) {
                     boolean small = n <= 65535;
-                    int view = addView(bufferViews, parts, offset, new IndexPart(p.indices(), small),
-                            ELEMENT_ARRAY_BUFFER);
-                    pj.put("indices", addAccessor(accessors, view, small ? UNSIGNED_SHORT : UNSIGNED_INT,
+                    pj.put("indices", pools.accessor(accessors, small ? Pool.INDEX16 : Pool.INDEX32,
+                            new IndexPart(p.indices(), small), small ? UNSIGNED_SHORT : UNSIGNED_INT,
                             p.indices().length, "SCALAR", null));
                 }
                 if (p.material() >= 0) {
@@ -393,6 +393,7 @@ public final class GltfBuilder {
             mj.put("primitives", prims);
             meshJson.add(mj);
         }
+        pools.layOut(parts, offset);
 
         List<Object> nodeJson = new ArrayList<>();
         for (Node n : nodes) {
@@ -557,6 +558,78 @@ public final class GltfBuilder {
         parts.add(part);
         offset[0] += part.length() + (4 - part.length() % 4) % 4;
         return views.size() - 1;
+    }
+
+    /**
+     * The buffer views that vertex attributes and indices share: one view per kind (3-, 2- and
+     * 4-float attributes, 16- and 32-bit indices) holding every primitive's array of that kind one
+     * after the other, each accessor pointing into it by its byteOffset. One view per array made the
+     * JSON a third bigger and slower to read (42,000 views for 14,000 meshes).
+     */
+    private enum Pool {
+        VEC3(12, ARRAY_BUFFER), VEC2(8, ARRAY_BUFFER), VEC4(16, ARRAY_BUFFER), INDEX16(0, ELEMENT_ARRAY_BUFFER),
+        INDEX32(0, ELEMENT_ARRAY_BUFFER);
+
+        final int stride;
+        final int target;
+
+        Pool(int stride, int target) {
+            this.stride = stride;
+            this.target = target;
+        }
+    }
+
+    /** Parts gathered per {@link Pool} while the meshes are written, then placed in the BIN chunk. */
+    private static final class Pools {
+        private final List<Object> views;
+        private final Map<Pool, Map<String, Object>> view = new java.util.EnumMap<>(Pool.class);
+        private final Map<Pool, List<BinPart>> parts = new java.util.EnumMap<>(Pool.class);
+        private final Map<Pool, Long> length = new java.util.EnumMap<>(Pool.class);
+
+        Pools(List<Object> views) {
+            this.views = views;
+        }
+
+        /** Adds an accessor of {@code part}'s data to its pool's view and returns the accessor's index. */
+        @SuppressWarnings("unchecked")
+        int accessor(List<Object> accessors, Pool pool, BinPart part, int componentType, int count, String type,
+                     float[][] minMax) {
+            Map<String, Object> v = view.computeIfAbsent(pool, k -> {
+                Map<String, Object> j = new LinkedHashMap<>();
+                j.put("buffer", 0);
+                views.add(j);
+                j.put("index", views.size() - 1); // removed in layOut
+                return j;
+            });
+            long at = length.getOrDefault(pool, 0L);
+            if (at > Integer.MAX_VALUE) {
+                throw new IllegalStateException("a buffer view of more than 2 GiB");
+            }
+            parts.computeIfAbsent(pool, k -> new ArrayList<>()).add(part);
+            // every part is padded to a multiple of 4 (see writeTo), inside the view
+            length.put(pool, at + part.length() + (4 - part.length() % 4) % 4);
+            int index = addAccessor(accessors, (Integer) v.get("index"), componentType, count, type, minMax);
+            if (at > 0) {
+                ((Map<String, Object>) accessors.get(index)).put("byteOffset", at);
+            }
+            return index;
+        }
+
+        /** Appends the pools' parts to the BIN chunk, pool after pool, and completes their views. */
+        void layOut(List<BinPart> binParts, long[] offset) {
+            for (Map.Entry<Pool, Map<String, Object>> e : view.entrySet()) {
+                Map<String, Object> v = e.getValue();
+                v.remove("index");
+                v.put("byteOffset", offset[0]);
+                v.put("byteLength", length.get(e.getKey()));
+                if (e.getKey().stride > 0) {
+                    v.put("byteStride", e.getKey().stride);
+                }
+                v.put("target", e.getKey().target);
+                binParts.addAll(parts.get(e.getKey()));
+                offset[0] += length.get(e.getKey());
+            }
+        }
     }
 
     private static int addAccessor(List<Object> accessors, int view, int componentType, int count, String type,

@@ -160,6 +160,41 @@ class GltfBuilderTest {
     }
 
     @Test
+    void primitivesShareOneBufferViewPerKindAndStillLoad() throws IOException {
+        GltfBuilder b = new GltfBuilder();
+        int red = b.addMaterial(Material.opaque("red", 1, 0, 0));
+        // 3 quads (positions and normals of 48 bytes each, 6 short indices: 12 bytes) and one triangle
+        // (positions and normals of 36 bytes, 3 short indices: 6 bytes, padded to 8)
+        List<Integer> kids = new ArrayList<>();
+        for (int i = 0; i < 3; i++) {
+            kids.add(b.addNode(Node.ofMesh("Q" + i, b.addMesh(Mesh.of("q" + i, quad(red, i))))));
+        }
+        float[] tri = {0, 0, 5, 1, 0, 5, 0, 1, 5};
+        float[] nrm = {0, 0, 1, 0, 0, 1, 0, 0, 1};
+        kids.add(b.addNode(Node.ofMesh("T", b.addMesh(Mesh.of("t", Primitive.triangles(tri, nrm, new int[] {0, 1, 2}, red))))));
+        b.addNode(Node.group("all", kids));
+        Path file = dir.resolve("pooled.glb");
+        b.write(file);
+        @SuppressWarnings("unchecked")
+        List<Map<String, Object>> views = (List<Map<String, Object>>) GlbFile.read(file).json().get("bufferViews");
+        assertThat(views).hasSize(3); // 3-float attributes, the quads' texture coordinates, 16-bit indices
+        assertThat(((Number) views.get(0).get("byteStride")).intValue()).isEqualTo(12);
+        assertThat(((Number) views.get(0).get("byteLength")).intValue()).isEqualTo(3 * 2 * 48 + 2 * 36);
+        assertThat(((Number) views.get(1).get("byteStride")).intValue()).isEqualTo(8);
+        assertThat(views.get(2)).doesNotContainKey("byteStride");
+        assertThat(((Number) views.get(2).get("byteLength")).intValue()).isEqualTo(3 * 12 + 8);
+        Spatial root = load(file);
+        for (int i = 0; i < 3; i++) {
+            Geometry g = firstGeometry(((com.jme3.scene.Node) root).getChild("Q" + i));
+            assertThat(g.getMesh().getTriangleCount()).isEqualTo(2);
+            assertThat(g.getMesh().getBound().getCenter().z).as("quad %d", i).isCloseTo(i, within(1e-6f));
+        }
+        Geometry t = firstGeometry(((com.jme3.scene.Node) root).getChild("T"));
+        assertThat(t.getMesh().getTriangleCount()).isEqualTo(1);
+        assertThat(t.getMesh().getBound().getCenter().z).isCloseTo(5f, within(1e-6f));
+    }
+
+    @Test
     void largeIndexedMeshUsesIntIndicesAndLoads() throws IOException {
         int n = 70_000; // more than 65535 vertices
         float[] pos = new float[n * 3];
