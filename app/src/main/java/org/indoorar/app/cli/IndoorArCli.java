@@ -85,10 +85,55 @@ public final class IndoorArCli implements Runnable {
         UsageMessageSpec u = cl.getCommandSpec().usageMessage();
         u.descriptionHeading("%n").parameterListHeading("%nParameters:%n").optionListHeading("%nOptions:%n")
                 .commandListHeading("%nCommands:%n").footerHeading("%n");
+        cl.getHelpSectionMap().put(UsageMessageSpec.SECTION_KEY_SYNOPSIS, IndoorArCli::synopsis);
         if (cl.getCommandSpec().versionProvider() == null) {
             cl.getCommandSpec().versionProvider(new VersionProvider());
         }
         cl.getSubcommands().values().forEach(IndoorArCli::layOut);
+    }
+
+    /**
+     * The synopsis ("indoorar render [-hV] [--eye=E,N,H] ... MODEL.glb OUT.png"), wrapped only
+     * between its elements. picocli's own wrapping also breaks inside one, after a comma or a dot
+     * ("[--eye=E,", "N,H]"; "MODEL.", "glb"), which hides what to type.
+     */
+    static String synopsis(CommandLine.Help help) {
+        UsageMessageSpec u = help.commandSpec().usageMessage();
+        int heading = help.synopsisHeadingLength();
+        if (u.customSynopsis().length > 0 || u.abbreviateSynopsis()) {
+            return help.synopsis(heading);
+        }
+        int width = u.width();
+        String flat;
+        try {
+            u.width(100_000); // one line
+            flat = help.synopsis(heading).strip();
+        } finally {
+            u.width(width);
+        }
+        String indent = " ".repeat(heading + visibleLength(help.commandSpec().qualifiedName()) + 1);
+        StringBuilder out = new StringBuilder();
+        int column = heading;
+        boolean first = true;
+        for (String token : flat.split(" +")) {
+            int n = visibleLength(token);
+            if (!first && column + 1 + n > width) {
+                out.append(System.lineSeparator()).append(indent);
+                column = indent.length();
+            } else if (!first) {
+                out.append(' ');
+                column++;
+            }
+            out.append(token);
+            column += n;
+            first = false;
+        }
+        return out.append(System.lineSeparator()).toString();
+    }
+
+    /** The length of {@code text} as shown: without ANSI colour codes (picocli uses them on a terminal). */
+    private static int visibleLength(String text) {
+        return text.replaceAll("\u001B\\[[0-9;]*m", "").length();
     }
 
     /**

@@ -13,14 +13,16 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar bench tracking}: the tracker's stage times, accuracy by distance and still-camera jitter. */
-@Command(name = "tracking", header = "Time and measure the tracker on synthetic video with exact ground truth.", mixinStandardHelpOptions = true,
-        description = {"Benchmark the tracker on synthetic video with exact ground truth",
-                "(60 degree view, 200 mm DICT_4X4_50 markers, blur 0.7 px, noise 3, JPEG 95),",
-                "beside plain OpenCV in the same run: milliseconds per frame of each stage at",
-                "each resolution; accuracy by distance (detection rate, median and 95th",
-                "percentile position error, median rotation error) on a distance sweep and",
-                "on a corridor walk; the RMS jitter of a still camera at 2 m.",
-                "Prints Markdown tables; progress on stderr."})
+@Command(name = "tracking", mixinStandardHelpOptions = true,
+        description = {"Time and measure the tracker on synthetic video with exact ground truth.",
+                "",
+                "The video shows 200 mm DICT_4X4_50 markers through a 60 degree view, with a blur of 0.7 px, "
+                        + "noise 3 and JPEG quality 95. Measured beside plain OpenCV in the same run: milliseconds "
+                        + "per frame of each stage at each resolution; accuracy by distance (detection rate, "
+                        + "median and 95th percentile position error, median rotation error) on a distance sweep "
+                        + "and on a corridor walk; the RMS jitter of a still camera at 2 m.",
+                "",
+                "Prints Markdown tables on stdout, progress on stderr."})
 public final class TrackingBenchCommand implements Callable<Integer> {
 
     @Spec
@@ -46,7 +48,7 @@ public final class TrackingBenchCommand implements Callable<Integer> {
     boolean noAprilTag;
 
     @Option(names = "--resolutions", defaultValue = "640x480,1280x720,1920x1080", split = ",", paramLabel = "WxH",
-            description = "Resolutions to time (default ${DEFAULT-VALUE})")
+            description = {"Resolutions to time, separated by commas.", "Default: ${DEFAULT-VALUE}."})
     List<String> resolutions;
 
     @Override

@@ -8,6 +8,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
+import org.indoorar.app.cli.Vec3Converter;
 import org.indoorar.app.cli.library.Libraries;
 import org.indoorar.config.geom.Vec3;
 import org.indoorar.config.library.ArucoDictionary;
@@ -15,18 +16,26 @@ import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;
 import org.indoorar.config.placement.MarkerPlacement;
 import picocli.CommandLine.Command;
-import picocli.CommandLine.ITypeConverter;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code indoorar configure marker}: Phases 2 to 4 of the thesis's configuration, from the command line. */
-@Command(name = "marker", header = "Add or replace a marker from P1, N, P2, P3 and print how to paste it.", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Add or replace a marker in a library from the spot picked on a wall (P1, with the wall's",
-                "normal N) and two points P2, P3 on a physical reference edge, P2 at an identifiable spot.",
-                "Prints how to paste it: the angle alpha at P2 and the distance d2 along that line.",
-                "Coordinates are world coordinates E,N,H in metres (the library's CRS).",
-                "The library is written atomically; it is created if it does not exist."})
+@Command(name = "marker", mixinStandardHelpOptions = true, sortOptions = false,
+        description = {"Add or replace a marker from P1, N, P2, P3 and print how to paste it.",
+                "",
+                "P1 is the spot picked on a wall for the marker's centre and N the wall's normal there; P2 and P3 "
+                        + "are two points of a physical reference edge, P2 at a spot a person can find (such as "
+                        + "where a wall corner meets the floor). Points are world coordinates E,N,H in metres, in "
+                        + "the library's CRS.",
+                "",
+                "Prints how to paste the marker: the angle alpha at P2 and the distance d2 along that line. The "
+                        + "library is written atomically; it is created if it does not exist.",
+                "",
+                "Example:",
+                "  indoorar configure marker --library markers.xml --id 7 --side-mm 200 \\",
+                "      --link R-105 --caption \"Room 105\" --p1 298700,5039511.6,71.5 \\",
+                "      --normal 1,0,0 --p2 298700,5039511,70 --p3 298700,5039511,72.5"})
 public final class ConfigureMarkerCommand implements Callable<Integer> {
 
     @Option(names = "--library", required = true, paramLabel = "FILE", description = "The marker library to update.")
@@ -74,18 +83,6 @@ public final class ConfigureMarkerCommand implements Callable<Integer> {
 
     @Spec
     CommandSpec spec;
-
-    /** Parses "x,y,z" for picocli. */
-    public static final class Vec3Converter implements ITypeConverter<Vec3> {
-        @Override
-        public Vec3 convert(String value) {
-            try {
-                return Vec3.parse(value);
-            } catch (IllegalArgumentException e) {
-                throw new picocli.CommandLine.TypeConversionException(e.getMessage());
-            }
-        }
-    }
 
     @Override
     public Integer call() {

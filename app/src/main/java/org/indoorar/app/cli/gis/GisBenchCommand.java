@@ -20,9 +20,11 @@ import picocli.CommandLine.Model.CommandSpec;
 /** {@code indoorar bench gis}: read, transform and extrude generated footprints; draw their map. */
 @Command(name = "gis", mixinStandardHelpOptions = true,
         description = {"Time reading, transforming, extruding and mapping generated footprints.",
-                "Generates N building footprints (WGS 84 GeoJSON), then times reading them, transforming",
-                "them to EPSG:32188, extruding them to closed meshes and drawing a map of them.",
-                "Prints medians; with --write, also replaces the \"GIS\" section of a benchmarks markdown file.",
+                "",
+                "Generates N building footprints (WGS 84 GeoJSON), then times reading them, transforming them to "
+                        + "EPSG:32188, extruding them to closed meshes and drawing a map of them. Prints medians; "
+                        + "with --write, also replaces the \"GIS\" section of a benchmarks Markdown file.",
+                "",
                 "Goals: 10,000 footprints extruded in <= 2 s, a 2000x2000 map in <= 200 ms."})
 public final class GisBenchCommand implements Callable<Integer> {
 

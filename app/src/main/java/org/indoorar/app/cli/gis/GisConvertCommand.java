@@ -25,8 +25,9 @@ import picocli.CommandLine.Model.CommandSpec;
 /** {@code indoorar gis convert IN --out OUT}: between GeoPackage and GeoJSON, optionally to another CRS. */
 @Command(name = "convert", mixinStandardHelpOptions = true,
         description = {"Convert GIS layers between GeoPackage and GeoJSON, optionally to another CRS.",
-                "A .gpkg output takes every layer; a .geojson output takes one (choose with --layer).",
-                "GeoJSON is written as RFC 7946 (WGS 84) unless --keep-crs or --crs names another CRS."})
+                "",
+                "A .gpkg output takes every layer; a .geojson output takes one (choose with --layer). GeoJSON is "
+                        + "written as RFC 7946 (WGS 84) unless --keep-crs or --crs names another CRS."})
 public final class GisConvertCommand implements Callable<Integer> {
 
     @Spec
@@ -38,7 +39,7 @@ public final class GisConvertCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, paramLabel = "OUT", description = "The output (.gpkg, .geojson)")
     Path out;
 
-    @Option(names = "--crs", paramLabel = "CRS", description = "Transform to this CRS (e.g. EPSG:32188); default: keep each layer's")
+    @Option(names = "--crs", paramLabel = "CRS", description = "Transform to this CRS (e.g. EPSG:32188); default: keep each layer's own CRS")
     String crs;
 
     @Option(names = "--keep-crs", description = "GeoJSON: keep the layer's CRS (legacy crs member) instead of WGS 84")

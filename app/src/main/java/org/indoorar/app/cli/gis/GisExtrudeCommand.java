@@ -28,8 +28,14 @@ import picocli.CommandLine.Model.CommandSpec;
 /** {@code indoorar gis extrude FILE... --out campus.glb}: buildings to closed meshes in one .glb. */
 @Command(name = "extrude", mixinStandardHelpOptions = true,
         description = {"Extrude buildings to closed 3D meshes and write one .glb.",
-                "Walls, roof and floor at each building's base level; blocks laid on the ground; point objects placed.",
-                "Positions are relative to a site origin recorded in double precision with the site CRS."})
+                "",
+                "Walls, roof and floor at each building's base level; blocks laid on the ground; point objects "
+                        + "placed. A building's height comes from --height-attr, else from --levels-attr times "
+                        + "--floor-height, else it is --default-height. Positions are relative to a site origin "
+                        + "recorded in double precision with the site CRS.",
+                "",
+                "Example:",
+                "  indoorar gis extrude buildings.gpkg --out campus.glb"})
 public final class GisExtrudeCommand implements Callable<Integer> {
 
     @Spec

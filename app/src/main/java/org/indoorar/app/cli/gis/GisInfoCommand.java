@@ -23,8 +23,10 @@ import picocli.CommandLine.Model.CommandSpec;
 /** {@code indoorar gis info FILE...}: the layers of GIS files. */
 @Command(name = "info", mixinStandardHelpOptions = true,
         description = {"Show the layers of GIS files (.gpkg, .geojson).",
-                "For each layer: CRS, feature count and geometry types, bounds (also in the site CRS),",
-                "attribute names, the role it would have (buildings, blocks, points, floor plan) and any bad features."})
+                "",
+                "For each layer: CRS, feature count and geometry types, bounds (also in the site CRS), attribute "
+                        + "names, the role it would have (buildings, blocks, points, floor plan) and any bad "
+                        + "features."})
 public final class GisInfoCommand implements Callable<Integer> {
 
     @Spec

@@ -31,8 +31,13 @@ import picocli.CommandLine.Model.CommandSpec;
 /** {@code indoorar gis map FILE... --out map.png}: a 2D map of the layers, with a track. */
 @Command(name = "map", mixinStandardHelpOptions = true,
         description = {"Draw a 2D map of GIS layers to a PNG.",
-                "Buildings, blocks, point objects, floor plans, a scale bar and a north arrow; with --track,",
-                "the walk's trail and the user at its last tracked frame with a heading arrow."})
+                "",
+                "Buildings, blocks, point objects, floor plans, a scale bar and a north arrow; with --track, the "
+                        + "walk's trail and the user at its last tracked frame with a heading arrow. The map is "
+                        + "drawn offscreen: no display is needed.",
+                "",
+                "Example:",
+                "  indoorar gis map buildings.gpkg --track walk.csv --out map.png"})
 public final class GisMapCommand implements Callable<Integer> {
 
     @Spec

@@ -22,8 +22,9 @@ import picocli.CommandLine.Model.CommandSpec;
 /** {@code indoorar gis track POSES --out track.gpkg}: a recorded walk as a GIS point layer. */
 @Command(name = "track", mixinStandardHelpOptions = true,
         description = {"Write a recorded walk as a GIS point layer (GeoPackage or GeoJSON).",
-                "One point per frame with frame, time_ms, tracked, heading_deg, markers and the camera rotation;",
-                "lost frames have no geometry. The input is a pose CSV or another track layer."})
+                "",
+                "One point per frame with frame, time_ms, tracked, heading_deg, markers and the camera rotation; "
+                        + "lost frames have no geometry. The input is a pose CSV or another track layer."})
 public final class GisTrackCommand implements Callable<Integer> {
 
     @Spec

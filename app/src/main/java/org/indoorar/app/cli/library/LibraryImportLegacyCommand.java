@@ -19,9 +19,14 @@ import picocli.CommandLine.Model.CommandSpec;
 /** {@code indoorar library import-legacy IN --out OUT}. */
 @Command(name = "import-legacy", mixinStandardHelpOptions = true,
         description = {"Convert a marker file of the thesis's program (Java3D axes, pattern files) to format 2.",
-                "Reads the thesis's XSD form and the Appendix A form as printed (</> end tags, misspelt names).",
-                "Coordinates are converted from Java3D axes (x = E, y = height, z = -N) to (E, N, H);",
-                "pattern files become ArUco ids in file order, or as --id-map says, and are kept in each marker's Note."})
+                "",
+                "Reads the thesis's XSD form and the Appendix A form as printed (</> end tags, misspelt names). "
+                        + "Coordinates are converted from Java3D axes (x = E, y = height, z = -N) to (E, N, H); "
+                        + "pattern files become ArUco ids in file order, or as --id-map says, and are kept in "
+                        + "each marker's Note.",
+                "",
+                "Example:",
+                "  indoorar library import-legacy thesis-markers.xml --out markers.xml"})
 public final class LibraryImportLegacyCommand implements Callable<Integer> {
 
     @Parameters(paramLabel = "IN", description = "The legacy marker file.")
@@ -39,7 +44,8 @@ public final class LibraryImportLegacyCommand implements Callable<Integer> {
     String dictionary;
 
     @Option(names = "--crs", paramLabel = "CRS", defaultValue = "EPSG:32188",
-            description = "The CRS of the legacy coordinates (default: ${DEFAULT-VALUE}, MTM zone 8 as in the thesis).")
+            description = "The CRS of the legacy coordinates: MTM zone 8 as in the thesis unless given "
+                    + "(default: ${DEFAULT-VALUE}).")
     String crs;
 
     @Option(names = "--force", description = "Replace OUT if it exists.")

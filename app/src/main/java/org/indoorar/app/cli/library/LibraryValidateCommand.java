@@ -14,8 +14,9 @@ import picocli.CommandLine.Model.CommandSpec;
 /** {@code indoorar library validate FILE...}. */
 @Command(name = "validate", mixinStandardHelpOptions = true,
         description = {"Check marker libraries against the schema and their geometry.",
-                "Prints one line per problem (file:line:column: marker: what is wrong);",
-                "exits 2 if any file is invalid."})
+                "",
+                "Prints 'FILE: valid' on stdout for each good file, and one line per problem on stderr "
+                        + "(file:line:column: marker: what is wrong); exits 2 if any file is invalid."})
 public final class LibraryValidateCommand implements Callable<Integer> {
 
     @Parameters(arity = "1..*", paramLabel = "FILE", description = "Library files (format 2).")

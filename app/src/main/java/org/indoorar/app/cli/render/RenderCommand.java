@@ -24,9 +24,14 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar render MODEL.glb OUT.png}: a picture of a model from a viewpoint. */
 @Command(name = "render", mixinStandardHelpOptions = true,
-        description = {"Render a .glb offscreen (OpenGL; under Xvfb on a headless machine) to a PNG. "
-                + "Without --eye or --viewpoint the whole model is framed from the south-west, above. "
-                + "World points are E,N,H in metres in the model's CRS."})
+        description = {"Render a .glb offscreen to a PNG.",
+                "",
+                "Without --eye or --viewpoint the whole model is framed from the south-west, above. World points "
+                        + "are E,N,H: metres in the model's CRS. A placement stored beside the model by "
+                        + "'model place' (MODEL.glb.placement) is applied.",
+                "",
+                "Needs OpenGL: on a machine without a display, run it under Xvfb, for example:",
+                "  xvfb-run -a indoorar render campus.glb campus.png --building-names"})
 public final class RenderCommand implements Callable<Integer>, OpenGlCommand {
 
     @Parameters(index = "0", paramLabel = "MODEL.glb", description = "The glTF binary.")

@@ -23,12 +23,17 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar bench scene}: convert, load, pick and render a generated VRML floor. */
-@Command(name = "scene", header = "Convert, load, pick and render a generated 1,000,000-triangle floor.", mixinStandardHelpOptions = true,
-        description = {"Generate a VRML floor (named rooms, walls, ducts, pipes), convert it to .glb, load it "
-                + "into jME (and, for comparison, with jME's own glTF loader), time random picks and render it "
-                + "offscreen. Prints seconds, triangles per second, ms per pick, frames per second (software "
-                + "renderer: relative only) and heap.",
-                "With --write, also replaces the \"Scene\" section of a benchmarks markdown file."})
+@Command(name = "scene", mixinStandardHelpOptions = true,
+        description = {"Convert, load, pick and render a generated floor of 1,000,000 triangles.",
+                "",
+                "Generates a VRML floor (named rooms, walls, ducts, pipes), converts it to .glb, loads it into jME "
+                        + "(and, for comparison, with jME's own glTF loader), times random picks and renders it "
+                        + "offscreen. Prints seconds, triangles per second, ms per pick, frames per second "
+                        + "(software renderer: relative only) and heap. With --write, also replaces the "
+                        + "\"Scene\" section of a benchmarks Markdown file.",
+                "",
+                "Rendering needs OpenGL: on a machine without a display, run it under Xvfb (xvfb-run -a), "
+                        + "or give --frames 0."})
 public final class BenchSceneCommand implements Callable<Integer>, OpenGlCommand {
 
     @Option(names = "--triangles", defaultValue = "1000000", paramLabel = "N",

@@ -7,6 +7,8 @@ import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
+import org.indoorar.app.cli.Vec3Converter;
+import org.indoorar.config.geom.Vec3;
 import org.indoorar.scene.vrml.ConversionReport;
 import org.indoorar.scene.vrml.ConvertOptions;
 import org.indoorar.scene.vrml.VrmlException;
@@ -21,9 +23,11 @@ import picocli.CommandLine.Spec;
 /** {@code indoorar convert IN.wrl OUT.glb}: VRML97 to glTF 2.0 binary. */
 @Command(name = "convert", mixinStandardHelpOptions = true,
         description = {"Convert a VRML97 file (.wrl, '#VRML V2.0 utf8') to glTF 2.0 binary (.glb).",
-                "DEF names become glTF node names (the element ids). Inline files are read relative",
-                "to the file naming them. What cannot be converted (Script, EXTERNPROTO, ROUTE, Text...)",
-                "is listed as warnings on stderr. A bad file exits 2 with file:line:column."})
+                "",
+                "DEF names become glTF node names (the element ids) and Viewpoints become cameras. Inline files "
+                        + "are read relative to the file naming them. What cannot be converted (Script, "
+                        + "EXTERNPROTO, ROUTE, Text...) is listed as warnings on stderr. A bad file exits 2 with "
+                        + "file:line:column."})
 public final class ConvertCommand implements Callable<Integer> {
 
     @Parameters(index = "0", paramLabel = "IN.wrl", description = "The VRML97 file.")
@@ -32,11 +36,11 @@ public final class ConvertCommand implements Callable<Integer> {
     @Parameters(index = "1", paramLabel = "OUT.glb", description = "The glTF binary to write (replaced atomically).")
     Path out;
 
-    @Option(names = "--origin", paramLabel = "X,Y,Z", split = ",",
+    @Option(names = "--origin", paramLabel = "X,Y,Z", converter = Vec3Converter.class,
             description = {"Model-frame point (metres) subtracted before coordinates become floats.",
-                    "Default: 0,0,0, or the floor of the bounding box's corner when the model lies",
-                    "farther than 20 km from its origin (world coordinates)."})
-    double[] origin;
+                    "Default: 0,0,0, or the floor of the bounding box's corner when the model lies farther than "
+                            + "20 km from its origin (world coordinates)."})
+    Vec3 origin;
 
     @Option(names = "--crs", paramLabel = "CRS", description = "World CRS recorded beside the origin, e.g. EPSG:32188.")
     String crs;
@@ -55,14 +59,11 @@ public final class ConvertCommand implements Callable<Integer> {
         if (!Files.isRegularFile(in)) {
             throw new UserError(in + ": no such file");
         }
-        if (origin != null && origin.length != 3) {
-            throw new UserError("--origin needs three numbers X,Y,Z, got " + origin.length);
-        }
         PrintWriter err = spec.commandLine().getErr();
         long t0 = System.nanoTime();
         ConversionReport r;
         try {
-            r = VrmlToGltf.convert(in, out, new ConvertOptions(origin, crs, !noInline));
+            r = VrmlToGltf.convert(in, out, new ConvertOptions(Vec3Converter.array(origin), crs, !noInline));
         } catch (VrmlException e) {
             throw new UserError(e.getMessage(), e);
         }

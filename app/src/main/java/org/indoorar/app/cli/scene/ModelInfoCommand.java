@@ -16,9 +16,12 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar model info FILE.glb}: named nodes, triangle count, bounds. */
-@Command(name = "info", header = "Print a .glb's origin, triangle count, bounds and named nodes (element ids).", mixinStandardHelpOptions = true,
-        description = {"Print a .glb's origin, triangle count, bounds (site-local and world) and named nodes",
-                "(the element ids), one per line."})
+@Command(name = "info", mixinStandardHelpOptions = true,
+        description = {"Print a .glb's origin, triangle count, bounds, viewpoints and named nodes.",
+                "",
+                "The bounds are given site-local and in the world; the viewpoints are those that "
+                        + "'render --viewpoint' takes; the named nodes (the element ids) are listed one per line. "
+                        + "A placement stored beside the model by 'model place' is shown too."})
 public final class ModelInfoCommand implements Callable<Integer> {
 
     @Parameters(paramLabel = "FILE.glb", description = "The glTF binary.")

@@ -8,6 +8,8 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
+import org.indoorar.app.cli.Vec3Converter;
+import org.indoorar.config.geom.Vec3;
 import org.indoorar.scene.place.Placement;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -16,30 +18,37 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar model place FILE --model-a --model-b --world-a --world-b [--z-up]}. */
-@Command(name = "place", header = "Place a CAD model in the world from two diagonal points.", mixinStandardHelpOptions = true,
-        description = {"Place a CAD model in the world from two diagonal points known in the model's frame",
-                "and in the world: computes the rotation about the vertical, the uniform scale and the",
-                "translation, and stores them beside the model as FILE.placement."})
+@Command(name = "place", mixinStandardHelpOptions = true,
+        description = {"Place a CAD model in the world from two diagonal points.",
+                "",
+                "From two diagonally opposite points, known in the model's frame and in the world, computes the "
+                        + "rotation about the vertical, the uniform scale and the translation, and stores them "
+                        + "beside the model as FILE.placement; 'render' and the scene graph apply it when they "
+                        + "load the model. Delete that file to undo the placement.",
+                "",
+                "Example:",
+                "  indoorar model place floor7.glb --model-a 0,0,0 --model-b 40,0,-25 \\",
+                "      --world-a 298700,5039500,70 --world-b 298740,5039525,70"})
 public final class ModelPlaceCommand implements Callable<Integer> {
 
     @Parameters(paramLabel = "FILE", description = "The model (.glb or .wrl).")
     Path model;
 
-    @Option(names = "--model-a", required = true, split = ",", paramLabel = "X,Y,Z",
+    @Option(names = "--model-a", required = true, converter = Vec3Converter.class, paramLabel = "X,Y,Z",
             description = "First point in the model's own frame (model units).")
-    double[] modelA;
+    Vec3 modelA;
 
-    @Option(names = "--model-b", required = true, split = ",", paramLabel = "X,Y,Z",
+    @Option(names = "--model-b", required = true, converter = Vec3Converter.class, paramLabel = "X,Y,Z",
             description = "The diagonally opposite point in the model's frame.")
-    double[] modelB;
+    Vec3 modelB;
 
-    @Option(names = "--world-a", required = true, split = ",", paramLabel = "E,N,H",
+    @Option(names = "--world-a", required = true, converter = Vec3Converter.class, paramLabel = "E,N,H",
             description = "World position of the first point (metres, the library's CRS).")
-    double[] worldA;
+    Vec3 worldA;
 
-    @Option(names = "--world-b", required = true, split = ",", paramLabel = "E,N,H",
+    @Option(names = "--world-b", required = true, converter = Vec3Converter.class, paramLabel = "E,N,H",
             description = "World position of the second point.")
-    double[] worldB;
+    Vec3 worldB;
 
     @Option(names = "--z-up", description = "The model's up axis is z (as 3D Studio Max exports); default y.")
     boolean zUp;
@@ -52,22 +61,24 @@ public final class ModelPlaceCommand implements Callable<Integer> {
         if (!Files.isRegularFile(model)) {
             throw new UserError(model + ": no such file");
         }
-        for (double[] v : new double[][] {modelA, modelB, worldA, worldB}) {
-            if (v.length != 3) {
-                throw new UserError("each point needs three numbers, got " + v.length);
-            }
-        }
+        double[] ma = Vec3Converter.array(modelA);
+        double[] mb = Vec3Converter.array(modelB);
+        double[] wb = Vec3Converter.array(worldB);
         Placement p;
         try {
-            p = Placement.fromTwoPoints(modelA, modelB, worldA, worldB, zUp);
+            p = Placement.fromTwoPoints(ma, mb, Vec3Converter.array(worldA), wb, zUp);
         } catch (IllegalArgumentException e) {
             throw new UserError(e.getMessage(), e);
         }
-        p.save(model);
+        try {
+            p.save(model);
+        } catch (IOException e) {
+            throw new UserError(Placement.fileFor(model) + ": cannot write: " + e.getMessage(), e);
+        }
         PrintWriter o = spec.commandLine().getOut();
         o.println(String.format(Locale.ROOT, "rotation %.6f deg, scale %.9f, translation E %.4f N %.4f H %.4f%s",
                 Math.toDegrees(p.alpha()), p.scale(), p.easting(), p.northing(), p.height(), zUp ? " (z-up)" : ""));
-        o.println(String.format(Locale.ROOT, "height residual at B: %.4f m", p.heightResidual(modelB, worldB)));
+        o.println(String.format(Locale.ROOT, "height residual at B: %.4f m", p.heightResidual(mb, wb)));
         o.println("written: " + Placement.fileFor(model));
         o.flush();
         return ExitCodes.OK;

@@ -38,13 +38,19 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar track}: the user's pose in the world for every frame of a video, an image folder or a camera. */
-@Command(name = "track", header = "Track markers in a recording, image folder or live camera: the pose in the world per frame.", mixinStandardHelpOptions = true,
-        description = {"Track the markers of a library in a recording, an image folder or a live",
-                "camera and write the camera's pose in the world for every frame as a pose",
-                "CSV (frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers; untracked frames have",
-                "tracked=0). With --preview, also a video with the detected corners, the",
-                "markers' axes and the pose drawn. A live camera runs until Ctrl-C (or",
-                "--max-frames)."})
+@Command(name = "track", mixinStandardHelpOptions = true,
+        description = {"Track markers in a recording, image folder or live camera: the pose in the world per frame.",
+                "",
+                "Writes the camera's pose in the world for every frame as a pose CSV, or as a GIS track layer. "
+                        + "The CSV's columns, one row per frame (untracked frames have tracked=0 and empty "
+                        + "fields):",
+                "  frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers",
+                "With --preview, also a video with the detected corners, the markers' axes and the pose drawn. A "
+                        + "live camera runs until Ctrl-C (or --max-frames).",
+                "",
+                "Example:",
+                "  indoorar track --library walk-markers.xml --camera walk-camera.yml \\",
+                "      --video walk.avi --out walk.csv --preview walk-preview.avi"})
 public final class TrackCommand implements Callable<Integer> {
 
     @Spec

@@ -28,11 +28,13 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar calibrate}: camera intrinsics from views of a ChArUco board. */
-@Command(name = "calibrate", header = "Calibrate a camera from views of a ChArUco board (photos or a live camera).", mixinStandardHelpOptions = true,
-        description = {"Calibrate a camera from views of a ChArUco board (photos in a folder,",
-                "or a live camera) and write its intrinsics as an OpenCV FileStorage file",
-                "(.yml or .xml). Prints the board corners found in each view and the RMS",
-                "reprojection error. Example:",
+@Command(name = "calibrate", mixinStandardHelpOptions = true,
+        description = {"Calibrate a camera from views of a ChArUco board (photos or a live camera).",
+                "",
+                "Writes the camera's intrinsics as an OpenCV FileStorage file (.yml or .xml), and prints the board "
+                        + "corners found in each view and the RMS reprojection error.",
+                "",
+                "Example:",
                 "  indoorar calibrate --charuco 5x7:0.04:0.02:DICT_6X6_250 \\",
                 "      --images calib/ --out camera.yml"})
 public final class CalibrateCommand implements Callable<Integer> {
@@ -41,8 +43,8 @@ public final class CalibrateCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Option(names = "--charuco", required = true, paramLabel = "COLSxROWS:SQUARE_M:MARKER_M:DICTIONARY",
-            description = "The board: squares across and down, square and marker sides in metres, the ArUco "
-                    + "dictionary; append :legacy for boards made by OpenCV before 4.6")
+            description = "The board: squares across and down, the side of a square and of a marker in metres, "
+                    + "and the ArUco dictionary. For a board made by OpenCV before 4.6, add \":legacy\" at the end.")
     String charuco;
 
     static final class Input {

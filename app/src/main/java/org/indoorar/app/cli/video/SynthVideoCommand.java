@@ -27,17 +27,24 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code indoorar synth-video}: a synthetic recording with its exact ground truth. */
-@Command(name = "synth-video", header = "Render a synthetic recording of a library's markers with its exact ground truth.", mixinStandardHelpOptions = true,
-        description = {"Render a synthetic recording: the markers of a library at their exact",
-                "poses over textured, cluttered walls, with blur, noise and optional lens",
-                "distortion, written as an MJPEG AVI, plus the exact camera pose of every",
-                "frame as a pose CSV (the format 'indoorar track' writes).",
-                "Either a named scenario (it brings its own two-marker library;",
-                "--library-out saves it) or a library and a trajectory (a pose CSV).",
-                "Scenarios: corridor[:SECONDS]  a walk toward two markers 1.2 m apart",
-                "                               (6 m to 1.75 m, seen obliquely)",
-                "           still:D[:FRAMES]    a tripod at D metres",
-                "           sweep[:PER_VIEW]    1 to 6 m, 0 to 55 degrees off the normal"})
+@Command(name = "synth-video", mixinStandardHelpOptions = true,
+        description = {"Render a synthetic recording of a library's markers with its exact ground truth.",
+                "",
+                "The markers stand at their exact poses on textured, cluttered walls, seen with blur, noise and "
+                        + "optional lens distortion. The video is written as an MJPEG AVI, and the exact camera "
+                        + "pose of every frame as a pose CSV (the format 'indoorar track' writes).",
+                "",
+                "Either a named scenario (it brings its own two-marker library; --library-out saves it) or a "
+                        + "library and a trajectory (a pose CSV). Scenarios:",
+                "  corridor[:SECONDS]  a walk toward two markers 1.2 m apart, from 6 m to",
+                "                      1.75 m, seen obliquely (5 s unless given)",
+                "  still:D[:FRAMES]    a tripod at D metres (60 frames unless given)",
+                "  sweep[:PER_VIEW]    1 to 6 m, 0 to 55 degrees off the normal (6 frames",
+                "                      per distance and angle unless given)",
+                "",
+                "Example:",
+                "  indoorar synth-video --scenario corridor --out walk.avi \\",
+                "      --library-out walk-markers.xml --camera-out walk-camera.yml"})
 public final class SynthVideoCommand implements Callable<Integer> {
 
     @Spec
@@ -121,7 +128,8 @@ public final class SynthVideoCommand implements Callable<Integer> {
     Path libraryOut;
 
     @Option(names = "--camera-out", paramLabel = "FILE",
-            description = "Write the intrinsics the video was rendered with (.yml or .xml), for tracking it")
+            description = "Write the intrinsics the video was rendered with, for 'track --camera': a .yml or "
+                    + ".xml file")
     Path cameraOut;
 
     @Override

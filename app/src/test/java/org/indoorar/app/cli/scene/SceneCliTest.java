@@ -85,6 +85,38 @@ class SceneCliTest {
     }
 
     @Test
+    void aPointIsThreeNumbersAndAWrongOneNamesItsOption() throws Exception {
+        Path model = dir.resolve("c.glb");
+        Files.writeString(model, "x");
+        CliRun r = CliRun.of("model", "place", model.toString(), "--model-a", "0,0", "--model-b", "1,0,0",
+                "--world-a", "0,0,0", "--world-b", "1,0,0");
+        assertThat(r.exitCode()).isEqualTo(2);
+        assertThat(r.err()).contains("'--model-a'").contains("'0,0'");
+        CliRun twice = CliRun.of("model", "place", model.toString(), "--model-a", "0,0,0", "--model-a", "1,1,1",
+                "--model-b", "1,0,0", "--world-a", "0,0,0", "--world-b", "1,0,0");
+        assertThat(twice.exitCode()).isEqualTo(2);
+        assertThat(twice.err()).contains("--model-a").contains("should be specified only once");
+        assertThat(CliRun.of("model", "place", "--help").out()).contains("--model-a=X,Y,Z ").doesNotContain("X,Y,Z...");
+        CliRun origin = CliRun.of("convert", dir.resolve("none.wrl").toString(), dir.resolve("o.glb").toString(),
+                "--origin", "1,2");
+        assertThat(origin.exitCode()).isEqualTo(2);
+        assertThat(origin.err()).contains("'--origin'");
+        assertThat(CliRun.of("convert", "--help").out()).contains("[--origin=X,Y,Z]");
+    }
+
+    @Test
+    void aPlacementThatCannotBeWrittenIsAUserError() throws Exception {
+        Path model = dir.resolve("d.glb");
+        Files.writeString(model, "x");
+        Path blocked = Files.createDirectories(dir.resolve("d.glb.placement"));
+        Files.writeString(blocked.resolve("keep"), "a folder where the placement would go");
+        CliRun r = CliRun.of("model", "place", model.toString(), "--model-a", "0,0,0", "--model-b", "1,0,0",
+                "--world-a", "0,0,0", "--world-b", "1,0,0");
+        assertThat(r.exitCode()).as(r.err()).isEqualTo(2);
+        assertThat(r.err()).contains("d.glb.placement: cannot write");
+    }
+
+    @Test
     void benchSceneSmallRunWritesOnlyItsSection() throws Exception {
         Path md = dir.resolve("benchmarks.md");
         Files.writeString(md, "# Benchmarks\n\n## GIS\n\ngis text\n\n## Scene\n\nold scene\n\n## Tracking\n\ntracking text\n");
