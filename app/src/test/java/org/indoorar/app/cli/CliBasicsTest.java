@@ -38,4 +38,13 @@ class CliBasicsTest {
         assertThat(IndoorArCli.explain(new AWTError("Can't connect to X11 window server using ':5'")))
                 .contains("':5'").contains("DISPLAY");
     }
+
+    @Test
+    void fileErrorsAreSaidInWords() {
+        assertThat(UserError.reason(new java.nio.file.NoSuchFileException("out/x.csv")))
+                .isEqualTo("no such file or folder: out/x.csv");
+        assertThat(UserError.reason(new java.nio.file.AccessDeniedException("/etc/x")))
+                .isEqualTo("permission denied: /etc/x");
+        assertThat(UserError.reason(new java.io.IOException("disk full"))).isEqualTo("disk full");
+    }
 }

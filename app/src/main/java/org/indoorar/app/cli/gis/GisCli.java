@@ -44,7 +44,7 @@ final class GisCli {
         } catch (NoSuchFileException e) {
             throw new UserError(e.getFile() + ": no such file", e);
         } catch (IOException e) {
-            throw new UserError("cannot read: " + e.getMessage(), e);
+            throw new UserError("cannot read: " + UserError.reason(e), e);
         }
     }
 

@@ -68,7 +68,7 @@ public final class GisConvertCommand implements Callable<Integer> {
         } catch (GisDataException e) {
             throw new UserError(e.getMessage(), e);
         } catch (IOException e) {
-            throw new UserError(in + ": cannot read: " + e.getMessage(), e);
+            throw new UserError(in + ": cannot read: " + UserError.reason(e), e);
         }
         PrintWriter err = spec.commandLine().getErr();
         List<FeatureLayer> converted = new ArrayList<>();
@@ -91,7 +91,7 @@ public final class GisConvertCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new UserError(out + ": " + e.getMessage(), e);
         } catch (IOException e) {
-            throw new UserError(out + ": cannot write: " + e.getMessage(), e);
+            throw new UserError(out + ": cannot write: " + UserError.reason(e), e);
         }
         PrintWriter p = spec.commandLine().getOut();
         for (FeatureLayer l : converted) {

@@ -94,7 +94,7 @@ public final class GisExtrudeCommand implements Callable<Integer> {
         try {
             CampusGlb.write(campus, origin, out);
         } catch (IOException e) {
-            throw new UserError(out + ": cannot write: " + e.getMessage(), e);
+            throw new UserError(out + ": cannot write: " + UserError.reason(e), e);
         }
         Map<HeightSource, Long> hs = SiteLayers.heightSources(s.buildings());
         PrintWriter o = spec.commandLine().getOut();

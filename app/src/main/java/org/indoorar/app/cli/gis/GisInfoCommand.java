@@ -53,7 +53,7 @@ public final class GisInfoCommand implements Callable<Integer> {
             } catch (GisDataException e) {
                 throw new UserError(e.getMessage(), e);
             } catch (IOException e) {
-                throw new UserError(f + ": cannot read: " + e.getMessage(), e);
+                throw new UserError(f + ": cannot read: " + UserError.reason(e), e);
             }
             out.println(f.getFileName() + ": " + layers.size() + (layers.size() == 1 ? " layer" : " layers"));
             for (FeatureLayer l : layers) {

@@ -96,7 +96,7 @@ public final class GisMapCommand implements Callable<Integer> {
             } catch (GisDataException e) {
                 throw new UserError(e.getMessage(), e);
             } catch (IOException e) {
-                throw new UserError(track + ": cannot read: " + e.getMessage(), e);
+                throw new UserError(track + ": cannot read: " + UserError.reason(e), e);
             }
             scene = scene.withTrail(TrackLayers.trail(t));
             for (int i = t.size() - 1; i >= 0; i--) {
@@ -127,7 +127,7 @@ public final class GisMapCommand implements Callable<Integer> {
         try {
             MapRenderer.writePng(img, out);
         } catch (IOException e) {
-            throw new UserError(out + ": cannot write: " + e.getMessage(), e);
+            throw new UserError(out + ": cannot write: " + UserError.reason(e), e);
         }
         PrintWriter o = spec.commandLine().getOut();
         o.printf(Locale.ROOT, "wrote %s: %dx%d px, %.3f m/px, %s, %d buildings%s%n", out, wh[0], wh[1],

@@ -56,14 +56,14 @@ public final class GisTrackCommand implements Callable<Integer> {
         } catch (GisDataException e) {
             throw new UserError(e.getMessage(), e);
         } catch (IOException e) {
-            throw new UserError(in + ": cannot read: " + e.getMessage(), e);
+            throw new UserError(in + ": cannot read: " + UserError.reason(e), e);
         }
         try {
             TrackLayers.write(t, site, out);
         } catch (IllegalArgumentException e) {
             throw new UserError(out + ": " + e.getMessage(), e);
         } catch (IOException e) {
-            throw new UserError(out + ": cannot write: " + e.getMessage(), e);
+            throw new UserError(out + ": cannot write: " + UserError.reason(e), e);
         }
         long tracked = t.stream().filter(TrackPoint::tracked).count();
         PrintWriter p = spec.commandLine().getOut();

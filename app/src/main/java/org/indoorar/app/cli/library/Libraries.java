@@ -26,7 +26,7 @@ public final class Libraries {
         try {
             MarkerLibraryXml.save(library, file);
         } catch (IOException e) {
-            throw new UserError(file + ": cannot write the library: " + e.getMessage(), e);
+            throw new UserError(file + ": cannot write the library: " + UserError.reason(e), e);
         }
     }
 }

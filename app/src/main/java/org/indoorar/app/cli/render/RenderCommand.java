@@ -13,6 +13,7 @@ import org.indoorar.app.cli.UserError;
 import org.indoorar.config.geom.Vec3;
 import org.indoorar.scene.graph.DisplayMode;
 import org.indoorar.scene.graph.DisplayStyle;
+import org.indoorar.scene.place.Placement;
 import org.indoorar.scene.render.GlUnavailableException;
 import org.indoorar.scene.render.ModelSnapshot;
 import org.indoorar.scene.render.SnapshotRequest;
@@ -96,24 +97,38 @@ public final class RenderCommand implements Callable<Integer>, OpenGlCommand {
         }
         BufferedImage img;
         try {
+            Path placement = Placement.fileFor(model);
+            if (Files.isRegularFile(placement)) {
+                spec.commandLine().getErr().println("placing the model in the world with " + placement
+                        + " (written by 'model place'; delete it to render the model as it is)");
+            }
             spec.commandLine().getErr().println("rendering " + model + " at " + req.width() + "x" + req.height() + " ...");
             img = ModelSnapshot.render(model, req);
         } catch (IOException e) {
             throw new UserError(e.getMessage(), e);
         } catch (GlUnavailableException e) {
-            spec.commandLine().getErr().println("indoorar render: " + e.getMessage()
-                    + " (on a machine without a display, run under xvfb-run)");
+            spec.commandLine().getErr().println(spec.qualifiedName() + ": " + e.getMessage() + " (" + glHint() + ")");
             return ExitCodes.INTERNAL;
         }
         try {
             ModelSnapshot.writePng(img, out);
         } catch (IOException e) {
-            throw new UserError(out + ": cannot write: " + e.getMessage(), e);
+            throw new UserError(out + ": cannot write: " + UserError.reason(e), e);
         }
         PrintWriter o = spec.commandLine().getOut();
         o.println("wrote " + out + " (" + img.getWidth() + "x" + img.getHeight() + ")");
         o.flush();
         return ExitCodes.OK;
+    }
+
+    /** What to do when no OpenGL context can be made: it depends on whether a display is named. */
+    static String glHint() {
+        String display = System.getenv("DISPLAY");
+        if (display == null || display.isBlank()) {
+            return "there is no display: run it under Xvfb, e.g. xvfb-run -a indoorar render ...";
+        }
+        return "DISPLAY=" + display + " gave no OpenGL context: is its X server running? Without one, run it "
+                + "under Xvfb, e.g. xvfb-run -a indoorar render ...";
     }
 
     static int[] size(String text) {

@@ -10,6 +10,7 @@ import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.gltf.GlbFile;
 import org.indoorar.gltf.Origin;
+import org.indoorar.scene.place.Placement;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Parameters;
@@ -75,6 +76,20 @@ public final class ModelInfoCommand implements Callable<Integer> {
             o.println(String.format(Locale.ROOT, "  %s: at E %.3f, N %.3f, H %.3f, heading %.1f deg, field of view %.1f deg",
                     c.name() == null ? "(unnamed)" : c.name(), or.easting() + p[0], or.northing() - p[2],
                     or.height() + p[1], heading, Math.toDegrees(c.yfov())));
+        }
+        Placement placement;
+        try {
+            placement = Placement.load(file);
+        } catch (IOException e) {
+            throw new UserError(e.getMessage(), e);
+        }
+        if (placement == null) {
+            o.println("placement: none");
+        } else {
+            o.println(String.format(Locale.ROOT, "placement: %s (rotation %.4f deg, scale %.6f, translation E %.3f "
+                    + "N %.3f H %.3f%s), applied by render and the scene graph; the bounds above are without it",
+                    Placement.fileFor(file).getFileName(), Math.toDegrees(placement.alpha()), placement.scale(),
+                    placement.easting(), placement.northing(), placement.height(), placement.zUp() ? ", z up" : ""));
         }
         o.println("named nodes: " + g.namedNodes().size());
         for (String n : g.namedNodes()) {

@@ -73,7 +73,7 @@ public final class ModelPlaceCommand implements Callable<Integer> {
         try {
             p.save(model);
         } catch (IOException e) {
-            throw new UserError(Placement.fileFor(model) + ": cannot write: " + e.getMessage(), e);
+            throw new UserError(Placement.fileFor(model) + ": cannot write: " + UserError.reason(e), e);
         }
         PrintWriter o = spec.commandLine().getOut();
         o.println(String.format(Locale.ROOT, "rotation %.6f deg, scale %.9f, translation E %.4f N %.4f H %.4f%s",

@@ -12,6 +12,7 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.atomic.AtomicLong;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.app.cli.library.Libraries;
+import org.indoorar.app.cli.video.VideoCli;
 import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;
 import org.indoorar.tracking.camera.CameraIntrinsics;
@@ -118,6 +119,12 @@ public final class TrackCommand implements Callable<Integer> {
         if (scale != null && (!(scale > 0) || !Double.isFinite(scale))) {
             throw new UserError("--scale must be a positive number, got " + scale);
         }
+        if (maxFrames != null && maxFrames < 1) {
+            throw new UserError("--max-frames must be 1 or more, got " + maxFrames);
+        }
+        if (preview != null && !VideoCli.isAvi(preview)) {
+            throw new UserError("--preview " + preview + ": the preview is an MJPEG AVI: give a name ending in .avi");
+        }
         MarkerLibrary lib = Libraries.load(library);
         if (scale != null) {
             lib = lib.withTrackingScale(scale);
@@ -131,6 +138,9 @@ public final class TrackCommand implements Callable<Integer> {
         for (Path p : new Path[] {out, preview}) {
             if (p != null && p.toAbsolutePath().getParent() != null && !Files.isDirectory(p.toAbsolutePath().getParent())) {
                 throw new UserError(p + ": the folder does not exist");
+            }
+            if (p != null && Files.isDirectory(p)) {
+                throw new UserError(p + ": is a folder; name the file to write");
             }
         }
 
@@ -162,24 +172,24 @@ public final class TrackCommand implements Callable<Integer> {
             }
             source.close();
             pipeline.close();
-            throw new UserError((csv == null ? out : preview) + ": cannot write: " + e.getMessage(), e);
+            throw new UserError((csv == null ? out : preview) + ": cannot write: " + UserError.reason(e), e);
         }
         Map<Integer, Double> sides = new HashMap<>();
         for (MarkerEntry m : lib.markers()) {
             sides.put(m.markerId(), m.sideMetres());
         }
         PreviewPainter painter = new PreviewPainter(k, sides);
+        long limit = maxFrames == null ? Long.MAX_VALUE : maxFrames;
         Listener listener = new Listener(csv, previewWriter, painter, err, total,
-                out != null && isTrackLayer(out));
+                out != null && isTrackLayer(out), limit);
         TrackingEngine engine = new TrackingEngine(source, pipeline,
                 live ? TrackingEngine.Mode.LATEST_FRAME : TrackingEngine.Mode.EVERY_FRAME, listener);
         Thread hook = new Thread(engine::stop, "indoorar-track-stop");
         Runtime.getRuntime().addShutdownHook(hook);
         engine.start();
-        long limit = maxFrames == null ? Long.MAX_VALUE : maxFrames;
-        while (!engine.awaitEnd(Duration.ofMillis(200))) {
-            if (engine.processedFrames() >= limit) {
-                engine.stop();
+        while (!engine.awaitEnd(Duration.ofMillis(50))) {
+            if (listener.frames.get() >= limit) {
+                engine.stop(); // the listener takes no frame past the limit meanwhile
             }
         }
         try {
@@ -201,11 +211,15 @@ public final class TrackCommand implements Callable<Integer> {
             }
             throw f;
         }
-        if (csv != null) {
-            csv.close();
-        }
         if (previewWriter != null) {
             previewWriter.close();
+        }
+        if (csv != null) {
+            try {
+                csv.close();
+            } catch (IOException e) {
+                throw new UserError(out + ": cannot write: " + UserError.reason(e), e);
+            }
         }
         if (listener.layerRows != null) {
             writeTrackLayer(listener.layerRows, lib.crs());
@@ -245,7 +259,7 @@ public final class TrackCommand implements Callable<Integer> {
         try {
             org.indoorar.gis.track.TrackLayers.write(points, org.indoorar.gis.crs.Crs.parse(crs), out);
         } catch (IOException | RuntimeException e) {
-            throw new UserError(out + ": cannot write the track layer: " + e.getMessage(), e);
+            throw new UserError(out + ": cannot write the track layer: " + UserError.reason(e), e);
         }
     }
 
@@ -310,8 +324,12 @@ public final class TrackCommand implements Callable<Integer> {
         /** The rows, kept for a track layer written at the end; null when writing a CSV. */
         final java.util.List<org.indoorar.tracking.TrackedPose> layerRows;
 
+        /** Frames to take (--max-frames): the engine may track one or two more before it stops. */
+        private final long limit;
+
         Listener(PoseCsvWriter csv, MjpegAviWriter preview, PreviewPainter painter, PrintWriter err, int total,
-                 boolean keepRows) {
+                 boolean keepRows, long limit) {
+            this.limit = limit;
             this.layerRows = keepRows ? java.util.Collections.synchronizedList(new java.util.ArrayList<>()) : null;
             this.csv = csv;
             this.preview = preview;
@@ -322,6 +340,9 @@ public final class TrackCommand implements Callable<Integer> {
 
         @Override
         public void onResult(FrameResult r) {
+            if (frames.get() >= limit) {
+                return;
+            }
             if (csv != null) {
                 csv.write(r.pose());
             }
@@ -334,7 +355,7 @@ public final class TrackCommand implements Callable<Integer> {
             }
             sumMs += r.times().totalMs();
             long now = System.nanoTime();
-            if (now - lastProgress > 500_000_000L || n == total) {
+            if (now - lastProgress > 500_000_000L || n == total || n == limit) {
                 lastProgress = now;
                 err.printf(Locale.ROOT, "\rframe %d%s  tracked %d  %s", n, total > 0 ? "/" + total : "", tracked.get(),
                         r.state());
@@ -344,6 +365,9 @@ public final class TrackCommand implements Callable<Integer> {
 
         @Override
         public void onFrame(Frame frame, FrameResult r) {
+            if (frames.get() >= limit) {
+                return;
+            }
             if (preview != null) {
                 Mat img = frame.image();
                 Mat bgr = new Mat();

@@ -108,7 +108,7 @@ public final class CalibrateCommand implements Callable<Integer> {
         try {
             IntrinsicsFiles.write(out, k, extras);
         } catch (IOException e) {
-            throw new UserError(out + ": cannot write: " + e.getMessage(), e);
+            throw new UserError(out + ": cannot write: " + UserError.reason(e), e);
         }
         o.printf(Locale.ROOT, "views used: %d of %d%n", r.perViewRmsPx().size(), r.views().size());
         o.printf(Locale.ROOT, "image size: %dx%d%n", k.width(), k.height());

@@ -20,6 +20,7 @@ import org.indoorar.tracking.synth.SynthScene;
 import org.indoorar.tracking.synth.SynthVideoFiles;
 import org.indoorar.tracking.synth.SyntheticRenderer;
 import org.indoorar.tracking.synth.SyntheticVideo;
+import org.indoorar.tracking.video.VideoException;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -143,6 +144,9 @@ public final class SynthVideoCommand implements Callable<Integer> {
         if (!(fov > 1) || fov >= 179) {
             throw new UserError("--fov must be between 1 and 179 degrees, got " + fov);
         }
+        if (!VideoCli.isAvi(out)) {
+            throw new UserError("--out " + out + ": the video is written as an MJPEG AVI: give a name ending in .avi");
+        }
         int[] wh = VideoCli.size("--size", size);
         CameraIntrinsics k;
         if (camera != null) {
@@ -207,15 +211,15 @@ public final class SynthVideoCommand implements Callable<Integer> {
                     err.flush();
                 }
             });
-        } catch (IOException e) {
-            throw new UserError(out + ": cannot write: " + e.getMessage(), e);
+        } catch (IOException | VideoException e) {
+            throw new UserError(out + ": cannot write: " + UserError.reason(e), e);
         }
         err.println();
         if (libraryOut != null) {
             try {
                 MarkerLibraryXml.save(library, libraryOut);
             } catch (IOException e) {
-                throw new UserError(libraryOut + ": cannot write the library: " + e.getMessage(), e);
+                throw new UserError(libraryOut + ": cannot write the library: " + UserError.reason(e), e);
             }
             o.println("wrote " + libraryOut);
         }
@@ -224,7 +228,7 @@ public final class SynthVideoCommand implements Callable<Integer> {
                 org.indoorar.tracking.camera.IntrinsicsFiles.write(cameraOut, k,
                         java.util.Map.of("info", "the camera of the synthetic video " + out.getFileName()));
             } catch (IOException e) {
-                throw new UserError(cameraOut + ": cannot write: " + e.getMessage(), e);
+                throw new UserError(cameraOut + ": cannot write: " + UserError.reason(e), e);
             }
             o.println("wrote " + cameraOut);
         }

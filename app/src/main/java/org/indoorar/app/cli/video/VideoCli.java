@@ -7,7 +7,7 @@ import org.indoorar.tracking.camera.IntrinsicsFiles;
 import org.indoorar.tracking.io.InputFileException;
 
 /** Small helpers shared by the video tools: parsing sizes, reading intrinsics as user errors. */
-final class VideoCli {
+public final class VideoCli {
     private VideoCli() {
     }
 
@@ -27,6 +27,11 @@ final class VideoCli {
         } catch (NumberFormatException e) {
             throw new UserError(option + ": \"" + text + "\" is not a size WIDTHxHEIGHT in pixels, e.g. 640x480");
         }
+    }
+
+    /** Whether a video file's name ends in .avi (the only container the bundled OpenCV writes MJPEG into). */
+    public static boolean isAvi(Path file) {
+        return file.getFileName().toString().toLowerCase(java.util.Locale.ROOT).endsWith(".avi");
     }
 
     /** Reads an intrinsics file; when it gives no image size, {@code fallback} (may be null) is taken. */

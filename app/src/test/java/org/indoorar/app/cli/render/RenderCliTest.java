@@ -66,4 +66,13 @@ class RenderCliTest {
         assertThat(missing.err()).contains("nope.glb");
         assertThat(Files.exists(dir.resolve("a.png"))).isFalse();
     }
+
+    @Test
+    void renderSaysWhenAPlacementMovesTheModel() throws IOException {
+        Path glb = slab();
+        assertThat(CliRun.of("model", "place", glb.toString(), "--model-a", "0,0,0", "--model-b", "1,0,0",
+                "--world-a", "0,0,0", "--world-b", "2,0,0").exitCode()).isZero();
+        CliRun r = CliRun.of("render", glb.toString(), dir.resolve("placed.png").toString(), "--size", "32x24");
+        assertThat(r.err()).contains("placing the model in the world with " + glb + ".placement");
+    }
 }

@@ -128,4 +128,17 @@ class SceneCliTest {
         assertThat(text).contains("## GIS\n\ngis text\n\n## Scene\n\n`indoorar bench scene --triangles 5000")
                 .contains("\n## Tracking\n\ntracking text\n").doesNotContain("old scene");
     }
+
+    @Test
+    void modelInfoShowsAPlacementStoredBesideTheModel() throws Exception {
+        Path glb = dir.resolve("p.glb");
+        new org.indoorar.gltf.GltfBuilder().origin(new org.indoorar.gltf.Origin(0, 0, 0, "EPSG:32188")).write(glb);
+        assertThat(CliRun.of("model", "info", glb.toString()).out()).contains("placement: none");
+        assertThat(CliRun.of("model", "place", glb.toString(), "--model-a", "0,0,0", "--model-b", "10,0,-4",
+                "--world-a", "297000,5039000,20", "--world-b", "296996,5039010,20").exitCode()).isZero();
+        CliRun r = CliRun.of("model", "info", glb.toString());
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).contains("placement: p.glb.placement (rotation 90.0000 deg, scale 1.000000, "
+                + "translation E 297000.000 N 5039000.000 H 20.000)");
+    }
 }

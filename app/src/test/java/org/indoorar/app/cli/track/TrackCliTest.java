@@ -130,4 +130,39 @@ class TrackCliTest {
         assertThat(truncated.err()).contains("cut.avi");
         assertThat(Files.readString(csv)).isEqualTo(PoseCsv.HEADER + "\n");
     }
+
+    @Test
+    void maxFramesStopsAtExactlyThatManyFrames() throws Exception {
+        Path csv = dir.resolve("two.csv");
+        Path preview = dir.resolve("two.avi");
+        CliRun r = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                avi.toString(), "--out", csv.toString(), "--preview", preview.toString(), "--max-frames", "2");
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).contains("2 frames, 2 tracked");
+        assertThat(PoseCsv.read(csv)).hasSize(2);
+        try (VideoFileSource v = new VideoFileSource(preview)) {
+            v.open();
+            assertThat(v.frameCount()).isEqualTo(2);
+        }
+        for (String n : new String[] {"0", "-1"}) {
+            CliRun bad = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                    avi.toString(), "--max-frames", n);
+            assertThat(bad.exitCode()).isEqualTo(2);
+            assertThat(bad.err()).contains("--max-frames must be 1 or more");
+        }
+    }
+
+    @Test
+    void aPreviewMustBeAnAviAndAnOutputThatCannotBeWrittenSaysWhy() throws Exception {
+        CliRun mp4 = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                avi.toString(), "--preview", dir.resolve("p.mp4").toString());
+        assertThat(mp4.exitCode()).isEqualTo(2);
+        assertThat(mp4.err()).contains("--preview").contains(".avi");
+        Path blocked = Files.createDirectories(dir.resolve("poses.csv"));
+        Files.writeString(blocked.resolve("keep"), "a folder where the CSV would go");
+        CliRun r = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                avi.toString(), "--out", blocked.toString());
+        assertThat(r.exitCode()).as(r.err()).isEqualTo(2);
+        assertThat(r.err()).contains("poses.csv");
+    }
 }

@@ -92,4 +92,16 @@ class VideoCliTest {
         assertThat(k.width()).isEqualTo(640);
         assertThat(k.fx()).isBetween(440.0, 470.0);
     }
+
+    @Test
+    void aVideoThatCannotBeWrittenIsBadInputNotAnInternalError() throws Exception {
+        CliRun mp4 = CliRun.of("synth-video", "--scenario", "still:2:2", "--out", dir.resolve("x.mp4").toString());
+        assertThat(mp4.exitCode()).as(mp4.err()).isEqualTo(2);
+        assertThat(mp4.err().strip()).isEqualTo("indoorar synth-video: --out " + dir.resolve("x.mp4")
+                + ": the video is written as an MJPEG AVI: give a name ending in .avi");
+        Path file = Files.writeString(dir.resolve("plain.txt"), "a file, not a folder");
+        CliRun under = CliRun.of("synth-video", "--scenario", "still:2:2", "--out", file.resolve("x.avi").toString());
+        assertThat(under.exitCode()).as(under.err()).isEqualTo(2);
+        assertThat(under.err()).contains("x.avi: cannot write").doesNotContain("internal error");
+    }
 }
