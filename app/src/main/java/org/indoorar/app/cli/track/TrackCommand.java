@@ -144,6 +144,10 @@ public final class TrackCommand implements Callable<Integer> {
             }
         }
 
+        if (out == null && preview == null) {
+            spec.commandLine().getErr().println("note: no --out or --preview given: the poses are not saved,"
+                    + " only counted");
+        }
         boolean live = input.cameraIndex != null;
         VideoSource source = openSource();
         CameraIntrinsics k;
@@ -237,6 +241,14 @@ public final class TrackCommand implements Callable<Integer> {
         return 0;
     }
 
+    /**
+     * A progress line that overwrites the one before it on a terminal: a carriage return, the text,
+     * and spaces over what is left of a longer previous line ("HOLDING" after "TRACKING").
+     */
+    static String progressLine(String text, int previousLength) {
+        return "\r" + text + " ".repeat(Math.max(0, previousLength - text.length()));
+    }
+
     /** Whether {@code file} names a GIS track point layer rather than a pose CSV. */
     static boolean isTrackLayer(Path file) {
         String n = file.getFileName().toString().toLowerCase(Locale.ROOT);
@@ -320,6 +332,7 @@ public final class TrackCommand implements Callable<Integer> {
         final AtomicLong tracked = new AtomicLong();
         volatile double sumMs;
         private long lastProgress;
+        private int lastLength;
 
         /** The rows, kept for a track layer written at the end; null when writing a CSV. */
         final java.util.List<org.indoorar.tracking.TrackedPose> layerRows;
@@ -357,8 +370,10 @@ public final class TrackCommand implements Callable<Integer> {
             long now = System.nanoTime();
             if (now - lastProgress > 500_000_000L || n == total || n == limit) {
                 lastProgress = now;
-                err.printf(Locale.ROOT, "\rframe %d%s  tracked %d  %s", n, total > 0 ? "/" + total : "", tracked.get(),
-                        r.state());
+                String line = String.format(Locale.ROOT, "frame %d%s  tracked %d  %s", n, total > 0 ? "/" + total : "",
+                        tracked.get(), r.state());
+                err.print(progressLine(line, lastLength));
+                lastLength = line.length();
                 err.flush();
             }
         }

@@ -165,4 +165,20 @@ class TrackCliTest {
         assertThat(r.exitCode()).as(r.err()).isEqualTo(2);
         assertThat(r.err()).contains("poses.csv");
     }
+
+    @Test
+    void aRunThatSavesNothingSaysSo() {
+        CliRun r = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                avi.toString());
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.err()).contains("no --out or --preview given: the poses are not saved");
+    }
+
+    @Test
+    void aShorterProgressLineBlanksTheRestOfTheLongerOne() {
+        String longer = "frame 11/150  tracked 1  TRACKING";
+        String shorter = "frame 12/150  tracked 1  HOLDING";
+        assertThat(TrackCommand.progressLine(shorter, longer.length())).isEqualTo("\r" + shorter + " ");
+        assertThat(TrackCommand.progressLine(longer, shorter.length())).isEqualTo("\r" + longer);
+    }
 }
