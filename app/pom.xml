@@ -24,6 +24,19 @@
 
   <build>
     <finalName>indoorar</finalName>
+    <resources>
+      <!-- only version.properties is filtered: logback.xml has ${...} of its own -->
+      <resource>
+        <directory>src/main/resources</directory>
+        <filtering>true</filtering>
+        <includes><include>org/indoorar/app/version.properties</include></includes>
+      </resource>
+      <resource>
+        <directory>src/main/resources</directory>
+        <filtering>false</filtering>
+        <excludes><exclude>org/indoorar/app/version.properties</exclude></excludes>
+      </resource>
+    </resources>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -18,6 +18,13 @@ class CliBasicsTest {
     }
 
     @Test
+    void theVersionIsTheBuildsVersion() {
+        CliRun r = CliRun.of("--version");
+        assertThat(r.exitCode()).isZero();
+        assertThat(r.out().strip()).matches("indoorar \\d+\\.\\d+\\.\\d+(-SNAPSHOT)?");
+    }
+
+    @Test
     void theToolListSaysHowToGetHelpAndTheExitCodes() {
         CliRun r = CliRun.of();
         assertThat(r.exitCode()).isZero();
