@@ -199,6 +199,12 @@ public final class IndoorArCli implements Runnable {
         PrintWriter err = cmd.getErr();
         err.println(cmd.getCommandSpec().qualifiedName() + ": " + ex.getMessage());
         CommandLine.UnmatchedArgumentException.printSuggestions(ex, err);
+        if (!ex.getCommandLine().getSubcommands().isEmpty() && !(ex instanceof CommandLine.UnmatchedArgumentException)) {
+            // a group named alone ("indoorar gis"): say which tools it has
+            err.println("Its tools: " + String.join(", ", cmd.getSubcommands().keySet().stream()
+                    .filter(n -> !(cmd.getSubcommands().get(n).getCommand() instanceof CommandLine.HelpCommand))
+                    .toList()) + ".");
+        }
         err.println("Try '" + cmd.getCommandSpec().qualifiedName() + " --help' for more information.");
         err.flush();
         return ExitCodes.BAD_INPUT;

@@ -33,6 +33,15 @@ class CliBasicsTest {
     }
 
     @Test
+    void aGroupNamedAloneListsItsTools() {
+        CliRun r = CliRun.of("gis");
+        assertThat(r.exitCode()).isEqualTo(2);
+        assertThat(r.err()).contains("Missing required subcommand")
+                .contains("Its tools: info, extrude, map, convert, track.").contains("indoorar gis --help");
+        assertThat(CliRun.of("model", "bogus").err()).doesNotContain("Its tools").contains("Unmatched argument");
+    }
+
+    @Test
     void verboseIsAcceptedByEveryTool() {
         CliRun r = CliRun.of("library", "schema", "--verbose");
         assertThat(r.exitCode()).as(r.err()).isZero();
