@@ -52,7 +52,8 @@ public final class IndoorArCli implements Runnable {
     CommandSpec spec;
 
     @Option(names = VERBOSE, scope = ScopeType.INHERIT,
-            description = "Also log informational messages on stderr (jME's and LWJGL's among them).")
+            description = "Also log informational messages on stderr, jME's and LWJGL's among them "
+                    + "(INDOORAR_LOG=debug shows more).")
     boolean verbose;
 
     @Override
@@ -79,7 +80,8 @@ public final class IndoorArCli implements Runnable {
 
     /**
      * The same help layout for every tool (blank lines between the description, the parameters
-     * and the options), and {@code --version} answering on every subcommand, not only the root.
+     * and the options; the synopsis wrapped between its elements, see {@link #synopsis}), and
+     * {@code --version} answering on every subcommand, not only the root.
      */
     private static void layOut(CommandLine cl) {
         UsageMessageSpec u = cl.getCommandSpec().usageMessage();
