@@ -173,11 +173,55 @@ public final class MarkerLibraryXml {
      * A first pass over the file with StAX: a clear message on non-XML files and wrong roots or
      * namespaces, and the start line and id of every Marker element.
      */
+    /**
+     * Refuses a file that declares no encoding or UTF-8 but is not UTF-8, naming the line, column
+     * and byte: the JDK's parser would print "[Fatal Error] :-1:-1: ..." on stderr and then report
+     * the error without a place.
+     */
+    static void checkUtf8(Path file) throws MarkerLibraryException {
+        byte[] bytes;
+        try {
+            bytes = Files.readAllBytes(file);
+        } catch (IOException e) {
+            throw new MarkerLibraryException(new Problem(file, 0, 0, null, "cannot be read: " + e.getMessage()), e);
+        }
+        int bom = bytes.length >= 3 && (bytes[0] & 0xFF) == 0xEF && (bytes[1] & 0xFF) == 0xBB
+                && (bytes[2] & 0xFF) == 0xBF ? 3 : 0;
+        String head = new String(bytes, bom, Math.min(bytes.length - bom, 200), java.nio.charset.StandardCharsets.ISO_8859_1);
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("^<\\?xml[^>]*encoding\\s*=\\s*[\"']([^\"']+)")
+                .matcher(head);
+        if (m.find() && !m.group(1).equalsIgnoreCase("UTF-8")) {
+            return; // another declared encoding: the parser decodes it
+        }
+        java.nio.charset.CharsetDecoder d = java.nio.charset.StandardCharsets.UTF_8.newDecoder()
+                .onMalformedInput(java.nio.charset.CodingErrorAction.REPORT)
+                .onUnmappableCharacter(java.nio.charset.CodingErrorAction.REPORT);
+        java.nio.ByteBuffer in = java.nio.ByteBuffer.wrap(bytes, bom, bytes.length - bom);
+        java.nio.CharBuffer out = java.nio.CharBuffer.allocate(bytes.length);
+        java.nio.charset.CoderResult r = d.decode(in, out, true);
+        if (r.isError()) {
+            int bad = in.position();
+            int line = 1;
+            int col = 1;
+            for (int i = 0; i < out.position(); i++) {
+                if (out.get(i) == '\n') {
+                    line++;
+                    col = 1;
+                } else {
+                    col++;
+                }
+            }
+            throw new MarkerLibraryException(List.of(new Problem(file, line, col, null, String.format(java.util.Locale.ROOT,
+                    "not UTF-8 text: byte 0x%02X at offset %d (a marker library is UTF-8 XML)", bytes[bad] & 0xFF, bad))));
+        }
+    }
+
     private static List<MarkerStart> scan(Path file) throws MarkerLibraryException {
         List<MarkerStart> starts = new ArrayList<>();
         XMLInputFactory f = XMLInputFactory.newFactory();
         f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
         f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
+        checkUtf8(file);
         try (InputStream in = Files.newInputStream(file)) {
             XMLStreamReader r = f.createXMLStreamReader(in);
             try {
@@ -193,9 +237,10 @@ public final class MarkerLibraryXml {
                             String hint = "MarkerLibrary".equals(name) && (ns == null || ns.isEmpty())
                                     ? "; a file in the thesis's format can be converted with 'indoorar library import-legacy'"
                                     : "";
+                            String what = ns == null || ns.isEmpty() ? found + " without a namespace" : found;
                             throw new MarkerLibraryException(List.of(new Problem(file, line, col, null,
                                     "the root element must be MarkerLibrary in namespace " + NAMESPACE
-                                            + ", found " + found + hint)));
+                                            + ", found " + what + hint)));
                         }
                         scanMarkers(r, starts);
                         return starts;

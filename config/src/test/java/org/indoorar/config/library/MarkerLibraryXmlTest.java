@@ -188,7 +188,32 @@ class MarkerLibraryXmlTest {
         Problem q = onlyProblem(write(dir, "ns.xml", "<MarkerLibrary xmlns=\"urn:other\"/>\n"));
         assertThat(q.message()).contains("found {urn:other}MarkerLibrary");
         Problem legacy = onlyProblem(write(dir, "legacy.xml", "<MarkerLibrary/>\n"));
-        assertThat(legacy.message()).contains("import-legacy");
+        assertThat(legacy.message()).contains("found MarkerLibrary without a namespace").contains("import-legacy");
+    }
+
+    @Test
+    void bytesThatAreNotUtf8AreRefusedWithTheirPlaceAndNothingOnStderr() throws Exception {
+        Path latin = dir.resolve("latin.xml");
+        Files.write(latin, "<?xml version=\"1.0\"?>\n<MarkerLibrary>caf\u00e9</MarkerLibrary>\n"
+                .getBytes(java.nio.charset.StandardCharsets.ISO_8859_1));
+        java.io.PrintStream err = System.err;
+        java.io.ByteArrayOutputStream captured = new java.io.ByteArrayOutputStream();
+        Problem p;
+        try {
+            System.setErr(new java.io.PrintStream(captured, true, java.nio.charset.StandardCharsets.UTF_8));
+            p = onlyProblem(latin);
+        } finally {
+            System.setErr(err);
+        }
+        assertThat(captured.toString(java.nio.charset.StandardCharsets.UTF_8)).doesNotContain("[Fatal Error]");
+        assertThat(p.line()).isEqualTo(2);
+        assertThat(p.column()).isEqualTo(19);
+        assertThat(p.message()).contains("not UTF-8").contains("0xE9");
+        // a declared other encoding is the parser's to decode
+        Path declared = dir.resolve("declared.xml");
+        Files.write(declared, "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n<MarkerLibrary>caf\u00e9</MarkerLibrary>\n"
+                .getBytes(java.nio.charset.StandardCharsets.ISO_8859_1));
+        assertThat(onlyProblem(declared).message()).doesNotContain("not UTF-8").contains("without a namespace");
     }
 
     @Test
