@@ -78,7 +78,7 @@ public final class ModelSnapshot {
         ModelViewpoint v = model.viewpoints().stream().filter(x -> x.name().equals(req.viewpoint())).findFirst()
                 .orElseThrow(() -> new IOException(model.file() + ": no viewpoint named '" + req.viewpoint() + "'"
                         + (model.viewpoints().isEmpty() ? " (the model has none)" : "; it has "
-                        + model.viewpoints().stream().map(ModelViewpoint::name).toList())));
+                        + model.viewpoints().stream().map(ModelViewpoint::name).distinct().toList())));
         scene.update(0);
         BoundingVolume bv = scene.model().getWorldBound();
         float far = 1000;
