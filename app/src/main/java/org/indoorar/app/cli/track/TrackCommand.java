@@ -201,7 +201,7 @@ public final class TrackCommand implements Callable<Integer> {
         } catch (IllegalStateException shuttingDown) {
             // the JVM is exiting (Ctrl-C): finish the files anyway
         }
-        err.println();
+        listener.progress.done();
         if (engine.failure().isPresent()) {
             if (csv != null) {
                 csv.abort();
@@ -246,7 +246,7 @@ public final class TrackCommand implements Callable<Integer> {
      * and spaces over what is left of a longer previous line ("HOLDING" after "TRACKING").
      */
     static String progressLine(String text, int previousLength) {
-        return "\r" + text + " ".repeat(Math.max(0, previousLength - text.length()));
+        return org.indoorar.app.cli.Progress.overwriting(text, previousLength);
     }
 
     /** Whether {@code file} names a GIS track point layer rather than a pose CSV. */
@@ -332,7 +332,7 @@ public final class TrackCommand implements Callable<Integer> {
         final AtomicLong tracked = new AtomicLong();
         volatile double sumMs;
         private long lastProgress;
-        private int lastLength;
+        final org.indoorar.app.cli.Progress progress;
 
         /** The rows, kept for a track layer written at the end; null when writing a CSV. */
         final java.util.List<org.indoorar.tracking.TrackedPose> layerRows;
@@ -348,6 +348,7 @@ public final class TrackCommand implements Callable<Integer> {
             this.preview = preview;
             this.painter = painter;
             this.err = err;
+            this.progress = new org.indoorar.app.cli.Progress(err);
             this.total = total;
         }
 
@@ -372,9 +373,7 @@ public final class TrackCommand implements Callable<Integer> {
                 lastProgress = now;
                 String line = String.format(Locale.ROOT, "frame %d%s  tracked %d  %s", n, total > 0 ? "/" + total : "",
                         tracked.get(), r.state());
-                err.print(progressLine(line, lastLength));
-                lastLength = line.length();
-                err.flush();
+                progress.update(line);
             }
         }
 

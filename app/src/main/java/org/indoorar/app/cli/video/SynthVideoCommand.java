@@ -204,17 +204,17 @@ public final class SynthVideoCommand implements Callable<Integer> {
         PrintWriter o = spec.commandLine().getOut();
         int n = video.frameCount();
         long t0 = System.nanoTime();
+        org.indoorar.app.cli.Progress progress = new org.indoorar.app.cli.Progress(err);
         try (SyntheticVideo v = video) {
             SynthVideoFiles.write(v, out, truthFile, quality, done -> {
                 if (done % 10 == 0 || done == n) {
-                    err.printf(Locale.ROOT, "\rrendered %d/%d frames", done, n);
-                    err.flush();
+                    progress.update(String.format(Locale.ROOT, "rendered %d/%d frames", done, n));
                 }
             });
         } catch (IOException | VideoException e) {
             throw new UserError(out + ": cannot write: " + UserError.reason(e), e);
         }
-        err.println();
+        progress.done();
         if (libraryOut != null) {
             try {
                 MarkerLibraryXml.save(library, libraryOut);
