@@ -238,7 +238,7 @@ public final class TrackingBenchmark {
                 p.ifPresent(mp -> out.add(m.get().userInWorld(mp.matrix(), lib.trackingScale())));
             }
             long t2 = System.nanoTime();
-            last = new StageTimes((t1 - t0) / 1e6, 0, (t2 - t1) / 1e6, 0, 0);
+            last = new StageTimes((t1 - t0) / 1e6, 0, 0, (t2 - t1) / 1e6, 0, 0);
             return out;
         }
 
@@ -430,12 +430,12 @@ public final class TrackingBenchmark {
     public static String markdown(Report r) {
         StringBuilder sb = new StringBuilder();
         sb.append("Stage times, milliseconds per frame (mean; p95 of the total), corridor walk:\n\n");
-        sb.append("| method | resolution | detect | refine | pose | fuse | smooth | total | p95 total |\n");
-        sb.append("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
+        sb.append("| method | resolution | detect | read | refine | pose | fuse | smooth | total | p95 total |\n");
+        sb.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
         for (TimingRow t : r.timing()) {
             StageTimes s = t.mean();
-            sb.append(String.format(Locale.ROOT, "| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |%n",
-                    t.method(), t.width(), t.height(), s.detectMs(), s.refineMs(), s.poseMs(), s.fuseMs(),
+            sb.append(String.format(Locale.ROOT, "| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |%n",
+                    t.method(), t.width(), t.height(), s.detectMs(), s.readMs(), s.refineMs(), s.poseMs(), s.fuseMs(),
                     s.smoothMs(), s.totalMs(), t.p95TotalMs()));
         }
         for (String scenario : List.of("sweep", "corridor")) {

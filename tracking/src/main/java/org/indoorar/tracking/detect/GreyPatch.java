@@ -52,6 +52,16 @@ final class GreyPatch {
         return new GreyPatch(ax, ay, w, h, data);
     }
 
+    /** The grey value of pixel (x, y), or NaN outside the patch. */
+    double sampleAt(int x, int y) {
+        int lx = x - x0;
+        int ly = y - y0;
+        if (lx < 0 || ly < 0 || lx >= w || ly >= h) {
+            return Double.NaN;
+        }
+        return data[ly * w + lx] & 0xff;
+    }
+
     /** Bilinear grey value at (x, y), or NaN outside the patch. */
     double sample(double x, double y) {
         double lx = x - x0;

@@ -5,6 +5,8 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import java.util.Set;
+import java.util.stream.Collectors;
 import org.indoorar.config.geom.Pose;
 import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;
@@ -14,6 +16,7 @@ import org.indoorar.tracking.detect.CornerRefinement;
 import org.indoorar.tracking.detect.EdgeCornerRefiner;
 import org.indoorar.tracking.detect.MarkerDetection;
 import org.indoorar.tracking.detect.MarkerDetector;
+import org.indoorar.tracking.detect.SmallMarkerReader;
 import org.indoorar.tracking.fuse.JointPoseEstimator;
 import org.indoorar.tracking.fuse.WorldFix;
 import org.indoorar.tracking.fuse.WorldPoseSolver;
@@ -47,36 +50,58 @@ public final class TrackingPipeline implements AutoCloseable {
      *
      * @param refinement            corner refinement; default {@link CornerRefinement#EDGE_FIT}
      * @param edge                  edge fit settings
+     * @param small                 how markers too small for OpenCV's bit reading are read (with EDGE_FIT);
+     *                              default {@link SmallMarkerReader.Settings#DEFAULT}
      * @param pose                  single-marker pose settings
      * @param joint                 joint pose settings
      * @param smoothing             smoothing settings (switch off with {@code withEnabled(false)})
      * @param lostAfterMs           time without markers after which the state is LOST; default 1000
      * @param previousFrameMaxAgeMs a marker's previous pose helps resolve its ambiguity when it is at most
      *                              this old; default 250
+     * @param loneMinSidePx         a marker alone in its frame gives a pose only if its shortest side is at
+     *                              least this, pixels: seen smaller, its corners cannot tell the two IPPE
+     *                              solutions apart and a wrong one puts the user metres away; default 5 (with
+     *                              the cell model's corners, good to a few hundredths of a pixel; it was 6
+     *                              with OpenCV's and the edge fit's). With other markers the joint pose
+     *                              settles it, and the pose estimator's own minimum applies
      */
     public record Settings(CornerRefinement refinement, EdgeCornerRefiner.Settings edge,
+                           SmallMarkerReader.Settings small,
                            MarkerPoseEstimator.Settings pose, JointPoseEstimator.Settings joint,
-                           PoseSmoother.Settings smoothing, long lostAfterMs, long previousFrameMaxAgeMs) {
+                           PoseSmoother.Settings smoothing, long lostAfterMs, long previousFrameMaxAgeMs,
+                           double loneMinSidePx) {
         public static final Settings DEFAULT = new Settings(CornerRefinement.EDGE_FIT, EdgeCornerRefiner.Settings.DEFAULT,
-                MarkerPoseEstimator.Settings.DEFAULT, JointPoseEstimator.Settings.DEFAULT, PoseSmoother.Settings.DEFAULT,
-                1000, 250);
+                SmallMarkerReader.Settings.DEFAULT, MarkerPoseEstimator.Settings.DEFAULT,
+                JointPoseEstimator.Settings.DEFAULT, PoseSmoother.Settings.DEFAULT, 1000, 250, 5);
 
         public Settings {
             if (lostAfterMs < 0 || previousFrameMaxAgeMs < 0) {
                 throw new IllegalArgumentException("times must not be negative");
             }
+            if (!(loneMinSidePx >= 0)) {
+                throw new IllegalArgumentException("loneMinSidePx must be 0 or more, got " + loneMinSidePx);
+            }
         }
 
         public Settings withSmoothing(boolean on) {
-            return new Settings(refinement, edge, pose, joint, smoothing.withEnabled(on), lostAfterMs, previousFrameMaxAgeMs);
+            return new Settings(refinement, edge, small, pose, joint, smoothing.withEnabled(on), lostAfterMs,
+                    previousFrameMaxAgeMs, loneMinSidePx);
         }
 
         public Settings withRefinement(CornerRefinement r) {
-            return new Settings(r, edge, pose, joint, smoothing, lostAfterMs, previousFrameMaxAgeMs);
+            return new Settings(r, edge, small, pose, joint, smoothing, lostAfterMs, previousFrameMaxAgeMs,
+                    loneMinSidePx);
         }
 
         public Settings withLostAfterMs(long ms) {
-            return new Settings(refinement, edge, pose, joint, smoothing, ms, previousFrameMaxAgeMs);
+            return new Settings(refinement, edge, small, pose, joint, smoothing, ms, previousFrameMaxAgeMs,
+                    loneMinSidePx);
+        }
+
+        /** These settings with another small-marker reading (e.g. {@code SmallMarkerReader.Settings.DEFAULT.off()}). */
+        public Settings withSmall(SmallMarkerReader.Settings s) {
+            return new Settings(refinement, edge, s, pose, joint, smoothing, lostAfterMs, previousFrameMaxAgeMs,
+                    loneMinSidePx);
         }
     }
 
@@ -91,6 +116,7 @@ public final class TrackingPipeline implements AutoCloseable {
     private final WorldPoseSolver solver;
     private final PoseSmoother smoother;
     private final Map<Integer, Previous> previous = new HashMap<>();
+    private final Set<Integer> libraryIds;
     private TrackingState state = TrackingState.SEARCHING;
     private Pose lastPose;
     private long lastSeenMs;
@@ -105,7 +131,9 @@ public final class TrackingPipeline implements AutoCloseable {
         this.library = library;
         this.intrinsics = intrinsics;
         this.settings = settings;
-        this.detector = new MarkerDetector(library.dictionary(), settings.refinement(), new EdgeCornerRefiner(settings.edge()));
+        this.detector = new MarkerDetector(library.dictionary(), settings.refinement(), new EdgeCornerRefiner(settings.edge()),
+                settings.small());
+        this.libraryIds = library.markers().stream().map(MarkerEntry::markerId).collect(Collectors.toUnmodifiableSet());
         this.poseEstimator = new MarkerPoseEstimator(settings.pose());
         this.solver = new WorldPoseSolver(library, new JointPoseEstimator(settings.joint()));
         this.smoother = new PoseSmoother(settings.smoothing());
@@ -153,19 +181,17 @@ public final class TrackingPipeline implements AutoCloseable {
         }
         long t0 = System.nanoTime();
         Mat grey = MarkerDetector.toGrey(image);
-        List<MarkerDetection> rough;
-        List<MarkerDetection> detections;
-        long t1;
+        MarkerDetector.Detections found;
         try {
-            rough = detector.detectRough(grey);
-            t1 = System.nanoTime();
-            detections = detector.refine(grey, rough, intrinsics);
+            found = detector.detectAll(grey, intrinsics, libraryIds, expectedMarkers(frame.timeMs()));
         } finally {
             if (grey != image) {
                 grey.release();
             }
         }
+        List<MarkerDetection> detections = found.markers();
         long t2 = System.nanoTime();
+        double detectMs = (t2 - t0) / 1e6 - found.readMs() - found.refineMs();
 
         List<JointPoseEstimator.Observation> obs = new ArrayList<>();
         for (MarkerDetection d : detections) {
@@ -191,6 +217,9 @@ public final class TrackingPipeline implements AutoCloseable {
         }
         long t3 = System.nanoTime();
 
+        if (obs.size() == 1 && shortestSidePx(obs.get(0).detection()) < settings.loneMinSidePx()) {
+            obs.clear(); // alone and too small to tell its two poses apart
+        }
         Optional<WorldFix> fix = solver.solve(obs, intrinsics);
         long t4 = System.nanoTime();
 
@@ -216,9 +245,50 @@ public final class TrackingPipeline implements AutoCloseable {
         }
         previous.values().removeIf(p -> frame.timeMs() - p.timeMs() > settings.previousFrameMaxAgeMs());
         long t5 = System.nanoTime();
-        StageTimes times = new StageTimes((t1 - t0) / 1e6, (t2 - t1) / 1e6, (t3 - t2) / 1e6, (t4 - t3) / 1e6,
-                (t5 - t4) / 1e6);
+        StageTimes times = new StageTimes(detectMs, found.readMs(), found.refineMs(), (t3 - t2) / 1e6,
+                (t4 - t3) / 1e6, (t5 - t4) / 1e6);
         return new FrameResult(row, state, lastPose, detections, fix.orElse(null), times, 0);
+    }
+
+    /** The shortest side of a detection's quadrilateral, pixels. */
+    private static double shortestSidePx(MarkerDetection d) {
+        double s = Double.MAX_VALUE;
+        for (int i = 0; i < 4; i++) {
+            int j = (i + 1) % 4;
+            s = Math.min(s, Math.hypot(d.x(j) - d.x(i), d.y(j) - d.y(i)));
+        }
+        return s;
+    }
+
+    /**
+     * Where the library's markers should appear in this frame: the centres (pixels) that the user's last
+     * unsmoothed pose predicts for those in front of the camera, if that pose is recent
+     * ({@link Settings#previousFrameMaxAgeMs()}); empty otherwise. The small-marker reading then reads
+     * only candidates near markers not yet found (lens distortion ignored: a hint, not a measurement).
+     */
+    private List<MarkerDetector.Expected> expectedMarkers(long timeMs) {
+        if (lastRawPose == null || timeMs - lastSeenMs > settings.previousFrameMaxAgeMs()) {
+            return List.of();
+        }
+        List<MarkerDetector.Expected> out = new ArrayList<>();
+        for (MarkerEntry m : library.markers()) {
+            Pose tcm = Pose.of(m.cameraFromMarker(lastRawPose));
+            double h = m.sideMetres() / 2;
+            double[] uv = org.indoorar.tracking.pose.PnP.project(tcm, new double[] {0, 0, 0, -h, h, 0, h, h, 0, h, -h, 0,
+                    -h, -h, 0}, intrinsics);
+            if (Double.isNaN(uv[0])) {
+                continue;
+            }
+            boolean inside = true;
+            for (int i = 1; i < 5; i++) {
+                double u = uv[2 * i];
+                double v = uv[2 * i + 1];
+                inside &= u >= 2 && v >= 2 && u <= intrinsics.width() - 3 && v <= intrinsics.height() - 3;
+            }
+            out.add(new MarkerDetector.Expected(m.markerId(), uv[0], uv[1],
+                    inside ? java.util.Arrays.copyOfRange(uv, 2, 10) : null));
+        }
+        return out;
     }
 
     /**

@@ -32,12 +32,13 @@ public final class MarkerPoseEstimator {
      * @param clearRatio             the better solution wins on reprojection alone when the other's error
      *                               is at least this many times larger ...; default 3
      * @param clearMarginPx          ... and larger by at least this many pixels; default 0.15
-     * @param minSidePx              a marker whose shortest side is below this (pixels) gives no pose: seen
-     *                               that small (far, or nearly edge on) its corners cannot tell the two IPPE
-     *                               solutions apart and a wrong one puts the user metres away; default 6
+     * @param minSidePx              a marker whose shortest side is below this (pixels) gives no pose; default 4
+     *                               (about 0.7 px a cell for a 4x4 marker, the least the small-marker reading
+     *                               reads). A marker alone in its frame needs more, as its corners must tell
+     *                               the two IPPE solutions apart ({@code TrackingPipeline.Settings#loneMinSidePx})
      */
     public record Settings(double maxReprojectionErrorPx, double clearRatio, double clearMarginPx, double minSidePx) {
-        public static final Settings DEFAULT = new Settings(2.0, 3.0, 0.15, 6);
+        public static final Settings DEFAULT = new Settings(2.0, 3.0, 0.15, 4);
     }
 
     private final Settings settings;

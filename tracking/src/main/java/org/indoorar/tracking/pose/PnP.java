@@ -109,6 +109,23 @@ public final class PnP {
                 dm.release();
             }
         }
+        double[] uv = project(t, xyz, k);
+        double[] out = new double[xyz.length / 3];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = Double.isNaN(uv[2 * i]) ? Double.POSITIVE_INFINITY
+                    : Math.hypot(uv[2 * i] - xy[2 * i], uv[2 * i + 1] - xy[2 * i + 1]);
+        }
+        return out;
+    }
+
+    /**
+     * The image positions (raw pixels: u0, v0, u1, v1, ...) of object points (metres) under pose T
+     * (object into camera), OpenCV's pinhole with the first 8 distortion coefficients (k1, k2, p1, p2,
+     * k3, k4, k5, k6; longer models' further terms are ignored); NaN for a point not in front of the
+     * camera.
+     */
+    public static double[] project(Pose t, double[] xyz, org.indoorar.tracking.camera.CameraIntrinsics k) {
+        double[] d = k.distortion();
         double k1 = d.length > 0 ? d[0] : 0;
         double k2 = d.length > 1 ? d[1] : 0;
         double p1 = d.length > 2 ? d[2] : 0;
@@ -119,8 +136,8 @@ public final class PnP {
         double k6 = d.length > 7 ? d[7] : 0;
         Matrix3d r = rotation(t);
         Vec3 tr = t.position();
-        double[] out = new double[xyz.length / 3];
-        for (int i = 0; i < out.length; i++) {
+        double[] out = new double[xyz.length / 3 * 2];
+        for (int i = 0; i < xyz.length / 3; i++) {
             double px = xyz[3 * i];
             double py = xyz[3 * i + 1];
             double pz = xyz[3 * i + 2];
@@ -128,7 +145,8 @@ public final class PnP {
             double cy = r.m01() * px + r.m11() * py + r.m21() * pz + tr.y();
             double cz = r.m02() * px + r.m12() * py + r.m22() * pz + tr.z();
             if (!(cz > 1e-9)) {
-                out[i] = Double.POSITIVE_INFINITY;
+                out[2 * i] = Double.NaN;
+                out[2 * i + 1] = Double.NaN;
                 continue;
             }
             double x = cx / cz;
@@ -137,9 +155,8 @@ public final class PnP {
             double radial = (1 + r2 * (k1 + r2 * (k2 + r2 * k3))) / (1 + r2 * (k4 + r2 * (k5 + r2 * k6)));
             double xd = x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x);
             double yd = y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y;
-            double u = k.fx() * xd + k.cx();
-            double v = k.fy() * yd + k.cy();
-            out[i] = Math.hypot(u - xy[2 * i], v - xy[2 * i + 1]);
+            out[2 * i] = k.fx() * xd + k.cx();
+            out[2 * i + 1] = k.fy() * yd + k.cy();
         }
         return out;
     }

@@ -59,19 +59,24 @@ class RealPhotoDetectionTest {
         Mat img = Imgcodecs.imread(photo.toString());
         List<MarkerDetection> rough;
         List<MarkerDetection> fitted;
-        try (MarkerDetector det = new MarkerDetector(ArucoDictionary.DICT_6X6_250)) {
+        // OpenCV's detection stage with its default parameters (as the gold corners were made), and this
+        // project's detector (two threshold windows, the edge fit) on the same photo.
+        try (MarkerDetector plain = new MarkerDetector(ArucoDictionary.DICT_6X6_250, CornerRefinement.NONE,
+                new EdgeCornerRefiner());
+             MarkerDetector det = new MarkerDetector(ArucoDictionary.DICT_6X6_250)) {
             Mat grey = MarkerDetector.toGrey(img);
-            rough = det.detectRough(grey);
-            fitted = det.refine(grey, rough, null);
+            rough = plain.detectRough(grey);
+            fitted = det.detect(grey, null);
             grey.release();
         } finally {
             img.release();
         }
+        assertThat(rough).extracting(MarkerDetection::markerId)
+                .containsExactlyInAnyOrderElementsOf(expected.keySet());
         assertThat(fitted).extracting(MarkerDetection::markerId)
                 .containsExactlyInAnyOrderElementsOf(expected.keySet());
-        for (int k = 0; k < fitted.size(); k++) {
-            MarkerDetection r = rough.get(k);
-            MarkerDetection f = fitted.get(k);
+        for (MarkerDetection f : fitted) {
+            MarkerDetection r = rough.stream().filter(d -> d.markerId() == f.markerId()).findFirst().orElseThrow();
             double[] e = expected.get(f.markerId());
             for (int i = 0; i < 4; i++) {
                 // OpenCV's own check (its test allows 1 px) on the detection stage.
