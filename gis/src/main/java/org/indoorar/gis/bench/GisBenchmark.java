@@ -243,28 +243,6 @@ public final class GisBenchmark {
      * other section as it is. Written atomically.
      */
     public static void writeSection(Path markdown, String sectionBody) throws IOException {
-        String text = Files.exists(markdown) ? Files.readString(markdown) : "# Benchmarks\n";
-        String heading = "## GIS";
-        String section = heading + "\n\n" + sectionBody.strip() + "\n";
-        int start = -1;
-        for (int i = text.indexOf(heading); i >= 0; i = text.indexOf(heading, i + 1)) {
-            boolean lineStart = i == 0 || text.charAt(i - 1) == '\n';
-            int end = i + heading.length();
-            boolean lineEnd = end == text.length() || text.charAt(end) == '\n' || text.charAt(end) == '\r';
-            if (lineStart && lineEnd) {
-                start = i;
-                break;
-            }
-        }
-        String out;
-        if (start < 0) {
-            out = text.endsWith("\n") ? text + "\n" + section : text + "\n\n" + section;
-        } else {
-            int next = text.indexOf("\n## ", start + heading.length());
-            String rest = next < 0 ? "" : text.substring(next + 1);
-            out = text.substring(0, start) + section + (rest.isEmpty() ? "" : "\n" + rest);
-        }
-        String finalText = out;
-        org.indoorar.common.io.AtomicFiles.write(markdown, tmp -> Files.writeString(tmp, finalText));
+        org.indoorar.common.io.MarkdownSections.replace(markdown, "## GIS", sectionBody);
     }
 }

@@ -3,10 +3,8 @@ package org.indoorar.app.cli.scene;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.time.LocalDate;
 import java.time.ZoneOffset;
 import java.util.Locale;
@@ -170,27 +168,9 @@ public final class BenchSceneCommand implements Callable<Integer>, OpenGlCommand
 
     /** Replaces the "## Scene" section (up to the next "## " heading) or appends it; atomic. */
     static void writeSection(Path md, String section) throws IOException {
-        String old = Files.isRegularFile(md) ? Files.readString(md, StandardCharsets.UTF_8) : "# Benchmarks\n";
-        String result;
-        int start = old.startsWith("## Scene\n") ? 0 : old.indexOf("\n## Scene\n") + 1;
-        if (start > 0 || old.startsWith("## Scene\n")) {
-            int end = old.indexOf("\n## ", start + 1);
-            result = old.substring(0, start) + section + (end < 0 ? "" : old.substring(end + 1));
-        } else {
-            result = old + (old.endsWith("\n\n") ? "" : old.endsWith("\n") ? "\n" : "\n\n") + section;
-        }
-        Path abs = md.toAbsolutePath();
-        Path tmp = Files.createTempFile(abs.getParent(), "." + abs.getFileName(), ".tmp");
-        try {
-            Files.writeString(tmp, result, StandardCharsets.UTF_8);
-            try {
-                Files.move(tmp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
+        String heading = "## Scene";
+        String body = section.startsWith(heading + "\n") ? section.substring(heading.length() + 1) : section;
+        org.indoorar.common.io.MarkdownSections.replace(md, heading, body);
     }
 
     private static void deleteTree(Path dir) throws IOException {
