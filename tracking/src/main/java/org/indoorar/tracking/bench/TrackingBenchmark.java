@@ -24,6 +24,8 @@ import org.indoorar.tracking.engine.TrackingPipeline;
 import org.indoorar.tracking.pose.MarkerPose;
 import org.indoorar.tracking.pose.MarkerPoseEstimator;
 import org.indoorar.tracking.synth.RenderSettings;
+import org.indoorar.tracking.synth.CameraPath;
+import org.indoorar.tracking.synth.MarkerTruth;
 import org.indoorar.tracking.synth.Scenarios;
 import org.indoorar.tracking.synth.SyntheticFrame;
 import org.indoorar.tracking.synth.SyntheticVideo;
@@ -76,9 +78,37 @@ public final class TrackingBenchmark {
     public record JitterRow(String method, double distance, double rmsMm, double biasMm) {
     }
 
-    /** All the figures of one run. */
-    public record Report(List<TimingRow> timing, List<AccuracyRow> accuracy, List<JitterRow> jitter) {
+    /**
+     * Detections that are not a marker where it is: an id not in view, or corners more than
+     * {@link #FALSE_DETECTION_PX} from that marker's true corners.
+     *
+     * @param scenario   sweep, corridor, or clutter (a walk with no marker in view)
+     * @param method     the method
+     * @param frames     frames
+     * @param detections detections of any id in the dictionary
+     * @param falseOnes  of them, false
+     * @param posed      frames with a pose (clutter: every one is false)
+     */
+    public record FalseRow(String scenario, String method, int frames, int detections, int falseOnes, int posed) {
     }
+
+    /**
+     * How large the corridor walk's markers look, by distance bin (the nearer and the farther marker of
+     * the pair), from the ground truth: the narrowest side and the narrowest cell (that side over the
+     * cells per side, border included), pixels at 640x480, and the angle off the marker's normal.
+     */
+    public record SizeRow(double distance, int frames, double nearSideMinPx, double nearSideMaxPx,
+                          double nearCellMinPx, double nearCellMaxPx, double farCellMinPx, double farCellMaxPx,
+                          double angleMinDeg, double angleMaxDeg) {
+    }
+
+    /** All the figures of one run. */
+    public record Report(List<TimingRow> timing, List<AccuracyRow> accuracy, List<JitterRow> jitter,
+                         List<FalseRow> falseDetections, List<SizeRow> corridorSizes) {
+    }
+
+    /** A detection whose corners lie further than this (pixels) from its marker's true corners is false. */
+    public static final double FALSE_DETECTION_PX = 3.0;
 
     private static final double FOV = 60;
     private static final int JPEG_QUALITY = 95;
@@ -92,8 +122,8 @@ public final class TrackingBenchmark {
         this.progress = progress;
     }
 
-    /** A truth-labelled frame kept in memory. */
-    private record Sample(Frame frame, Pose truth, double distance) {
+    /** A truth-labelled frame kept in memory, with the true corners of the markers in front of the camera. */
+    private record Sample(Frame frame, Pose truth, double distance, List<MarkerTruth> markers) {
     }
 
     public Report run() {
@@ -101,11 +131,15 @@ public final class TrackingBenchmark {
         for (int[] res : options.resolutions()) {
             timing.addAll(timing(res[0], res[1]));
         }
+        List<FalseRow> falses = new ArrayList<>();
         List<AccuracyRow> accuracy = new ArrayList<>(accuracy(Scenarios.distanceSweep(options.framesPerView(), 30, 5),
-                "sweep", true));
-        accuracy.addAll(accuracy(Scenarios.corridorWalk(options.corridorSeconds(), 30, 7), "corridor", false));
+                "sweep", true, falses));
+        Scenarios.Scenario corridor = Scenarios.corridorWalk(options.corridorSeconds(), 30, 7);
+        accuracy.addAll(accuracy(corridor, "corridor", false, falses));
+        accuracy(clutterWalk(options.corridorSeconds(), 30), "clutter", false, falses);
+        List<SizeRow> sizes = sizes(corridor);
         List<JitterRow> jitter = jitter(2.0);
-        return new Report(timing, accuracy, jitter);
+        return new Report(timing, accuracy, jitter, falses, sizes);
     }
 
     // ---------------------------------------------------------------- frames
@@ -120,7 +154,7 @@ public final class TrackingBenchmark {
                 Mat jpeg = jpeg(f.frame().image());
                 f.frame().release();
                 out.add(new Sample(new Frame(f.frame().index(), f.frame().timeMs(), jpeg), f.truth().pose(),
-                        distanceOf(f.label())));
+                        distanceOf(f.label()), f.markers()));
             }
         }
         return out;
@@ -158,6 +192,9 @@ public final class TrackingBenchmark {
 
         StageTimes lastTimes();
 
+        /** Every detection of the last frame (any id of the dictionary). */
+        List<MarkerDetection> lastDetections();
+
         @Override
         void close();
     }
@@ -166,6 +203,7 @@ public final class TrackingBenchmark {
         private final String name;
         private final TrackingPipeline pipeline;
         private StageTimes last = StageTimes.ZERO;
+        private List<MarkerDetection> lastDetections = List.of();
 
         PipelineMethod(String name, MarkerLibrary lib, CameraIntrinsics k, TrackingPipeline.Settings s) {
             this.name = name;
@@ -181,12 +219,18 @@ public final class TrackingBenchmark {
         public List<Pose> poses(Frame f) {
             FrameResult r = pipeline.process(f);
             last = r.times();
+            lastDetections = r.detections();
             return r.pose().tracked() ? List.of(r.pose().pose()) : List.of();
         }
 
         @Override
         public StageTimes lastTimes() {
             return last;
+        }
+
+        @Override
+        public List<MarkerDetection> lastDetections() {
+            return lastDetections;
         }
 
         void reset() {
@@ -208,6 +252,7 @@ public final class TrackingBenchmark {
         private final MarkerPoseEstimator estimator = new MarkerPoseEstimator(
                 new MarkerPoseEstimator.Settings(1e9, 3, 0.15, 0));
         private StageTimes last = StageTimes.ZERO;
+        private List<MarkerDetection> lastDetections = List.of();
 
         PerMarkerMethod(String name, MarkerLibrary lib, CameraIntrinsics k, CornerRefinement r) {
             this.name = name;
@@ -227,6 +272,7 @@ public final class TrackingBenchmark {
             Mat grey = MarkerDetector.toGrey(f.image());
             List<MarkerDetection> ds = detector.detectRough(grey);
             grey.release();
+            lastDetections = ds;
             long t1 = System.nanoTime();
             List<Pose> out = new ArrayList<>();
             for (MarkerDetection d : ds) {
@@ -245,6 +291,11 @@ public final class TrackingBenchmark {
         @Override
         public StageTimes lastTimes() {
             return last;
+        }
+
+        @Override
+        public List<MarkerDetection> lastDetections() {
+            return lastDetections;
         }
 
         @Override
@@ -316,8 +367,10 @@ public final class TrackingBenchmark {
      *
      * @param standalone every frame on its own (the sweep's views are unrelated); otherwise the tracker
      *                   runs through the recording as it would live (previous frames help)
+     * @param falses     receives each method's false detections
      */
-    private List<AccuracyRow> accuracy(Scenarios.Scenario sc, String scenario, boolean standalone) {
+    private List<AccuracyRow> accuracy(Scenarios.Scenario sc, String scenario, boolean standalone,
+                                       List<FalseRow> falses) {
         CameraIntrinsics k = CameraIntrinsics.ideal(640, 480, FOV);
         List<Sample> samples = render(sc, k, Integer.MAX_VALUE, scenario);
         List<AccuracyRow> rows = new ArrayList<>();
@@ -325,12 +378,20 @@ public final class TrackingBenchmark {
             try (m) {
                 Map<Double, List<double[]>> byDistance = new TreeMap<>();
                 Map<Double, int[]> counts = new TreeMap<>();
+                int detections = 0;
+                int falseOnes = 0;
+                int posed = 0;
                 for (Sample s : samples) {
                     if (standalone && m instanceof PipelineMethod pm) {
                         pm.reset(); // every view stands alone: no help from the previous frame
                     }
                     double bin = bin(s.distance());
                     List<Pose> poses = m.poses(s.frame());
+                    posed += poses.isEmpty() ? 0 : 1;
+                    for (MarkerDetection d : m.lastDetections()) {
+                        detections++;
+                        falseOnes += isFalse(d, s.markers()) ? 1 : 0;
+                    }
                     int[] c = counts.computeIfAbsent(bin, b -> new int[2]);
                     c[0]++;
                     if (!poses.isEmpty()) {
@@ -350,11 +411,111 @@ public final class TrackingBenchmark {
                             e.getValue()[1] / (double) e.getValue()[0], percentile(pos, 0.5), percentile(pos, 0.95),
                             percentile(rot, 0.5)));
                 }
+                falses.add(new FalseRow(scenario, m.name(), samples.size(), detections, falseOnes, posed));
                 progress.printf(Locale.ROOT, "  accuracy of %s on the %s done%n", m.name(), scenario);
             }
         }
         release(samples);
         return rows;
+    }
+
+    /** Whether a detection is not the marker of its id where that marker really is. */
+    private static boolean isFalse(MarkerDetection d, List<MarkerTruth> markers) {
+        for (MarkerTruth t : markers) {
+            if (t.markerId() == d.markerId()
+                    && d.maxCornerDistance(new MarkerDetection(t.markerId(), t.corners())) <= FALSE_DETECTION_PX) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * A walk down the corridor of the corridor walk, with its two markers and cluttered walls, looking
+     * only where there is no marker: at the south wall and along the corridor away from the marker pair,
+     * turning slowly; distance labels are the distance to the pair.
+     */
+    static Scenarios.Scenario clutterWalk(double seconds, double fps) {
+        MarkerLibrary lib = Scenarios.markerPair(1.2);
+        Vec3 o = Scenarios.ORIGIN;
+        Vec3 mid = lib.get(0).location().plus(lib.get(1).location()).times(0.5);
+        int n = (int) Math.round(seconds * fps);
+        List<CameraPath.Step> steps = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            double t = i / fps;
+            double along = 1.0 + 1.0 * t;
+            Vec3 eye = new Vec3(o.x() + along, o.y() - 0.2 + 0.04 * Math.sin(2 * Math.PI * 0.9 * t),
+                    o.z() + 1.6 + 0.015 * Math.sin(2 * Math.PI * 1.8 * t));
+            // from the south wall ahead, turning toward the corridor's west end behind (the markers are
+            // ahead, on the north wall, beyond the view)
+            double turn = Math.PI * (0.35 + 0.5 * (0.5 - 0.5 * Math.cos(2 * Math.PI * t / seconds)));
+            Vec3 aim = eye.plus(new Vec3(Math.cos(turn), -Math.sin(turn), -0.15));
+            steps.add(new CameraPath.Step(Math.round(t * 1000), CameraPath.lookAt(eye, aim,
+                    Math.toRadians(2 * Math.sin(2 * Math.PI * 0.7 * t))),
+                    String.format(Locale.ROOT, "d=%.2f", eye.distance(mid))));
+        }
+        return new Scenarios.Scenario("clutter", Scenarios.corridor(lib), new CameraPath(steps), fps);
+    }
+
+    /** The corridor walk's marker sizes by distance bin (see {@link SizeRow}). */
+    private List<SizeRow> sizes(Scenarios.Scenario sc) {
+        CameraIntrinsics k = CameraIntrinsics.ideal(640, 480, FOV);
+        Map<Double, double[]> acc = new TreeMap<>();
+        Map<Double, int[]> count = new TreeMap<>();
+        int cells = sc.scene().library().dictionary().markerBits() + 2;
+        try (SyntheticVideo video = sc.video(k, RenderSettings.DEFAULT.withLensDistortion(false))) {
+            for (int i = 0; i < video.frameCount(); i++) {
+                SyntheticFrame f = video.render(i);
+                f.frame().release();
+                List<MarkerTruth> ms = f.markers().stream().filter(MarkerTruth::inFrame)
+                        .sorted(java.util.Comparator.comparingDouble(MarkerTruth::distanceMetres)).toList();
+                if (ms.isEmpty()) {
+                    continue;
+                }
+                double bin = bin(distanceOf(f.label()));
+                double[] a = acc.computeIfAbsent(bin, b -> new double[] {1e9, -1e9, 1e9, -1e9, 1e9, -1e9, 1e9, -1e9});
+                count.computeIfAbsent(bin, b -> new int[1])[0]++;
+                double near = shortestSide(ms.get(0));
+                a[0] = Math.min(a[0], near);
+                a[1] = Math.max(a[1], near);
+                a[2] = Math.min(a[2], near / cells);
+                a[3] = Math.max(a[3], near / cells);
+                if (ms.size() > 1) {
+                    double far = shortestSide(ms.get(ms.size() - 1));
+                    a[4] = Math.min(a[4], far / cells);
+                    a[5] = Math.max(a[5], far / cells);
+                }
+                for (MarkerTruth m : ms) {
+                    double ang = offNormalDeg(m);
+                    a[6] = Math.min(a[6], ang);
+                    a[7] = Math.max(a[7], ang);
+                }
+            }
+        }
+        List<SizeRow> rows = new ArrayList<>();
+        for (Map.Entry<Double, double[]> e : acc.entrySet()) {
+            double[] a = e.getValue();
+            rows.add(new SizeRow(e.getKey(), count.get(e.getKey())[0], a[0], a[1], a[2], a[3],
+                    a[4] > a[5] ? Double.NaN : a[4], a[4] > a[5] ? Double.NaN : a[5], a[6], a[7]));
+        }
+        return rows;
+    }
+
+    private static double shortestSide(MarkerTruth t) {
+        double s = Double.MAX_VALUE;
+        for (int i = 0; i < 4; i++) {
+            int j = (i + 1) % 4;
+            s = Math.min(s, Math.hypot(t.x(j) - t.x(i), t.y(j) - t.y(i)));
+        }
+        return s;
+    }
+
+    /** The angle between a marker's normal and its line of sight to the camera, degrees. */
+    private static double offNormalDeg(MarkerTruth t) {
+        org.joml.Matrix4d m = t.cameraFromMarker().toMatrix();
+        org.joml.Vector3d z = m.transformDirection(new org.joml.Vector3d(0, 0, 1));
+        org.joml.Vector3d p = m.transformPosition(new org.joml.Vector3d());
+        return Math.toDegrees(Math.acos(Math.max(-1, Math.min(1, -z.dot(p) / p.length()))));
     }
 
     /** The sweep's nominal distance nearest the frame's (the labels carry the exact distance). */
@@ -456,6 +617,33 @@ public final class TrackingBenchmark {
             }
         }
         sb.append("\n(Unsmoothed. Per-marker methods count each marker's pose as one sample.)\n");
+        if (!r.corridorSizes().isEmpty()) {
+            sb.append("\nMarkers' size in the corridor walk's frames (ground truth, 640x480; narrowest side of the"
+                    + " black square and narrowest cell, that side over 6 cells; nearer and farther marker of the pair):"
+                    + "\n\n");
+            sb.append("| distance m | frames | nearer: narrowest side px | nearer: narrowest cell px |"
+                    + " farther: narrowest cell px | off the normal deg |\n");
+            sb.append("|---:|---:|---:|---:|---:|---:|\n");
+            for (SizeRow z : r.corridorSizes()) {
+                sb.append(String.format(Locale.ROOT, "| %.1f | %d | %.1f-%.1f | %.2f-%.2f | %s | %.0f-%.0f |%n",
+                        z.distance(), z.frames(), z.nearSideMinPx(), z.nearSideMaxPx(), z.nearCellMinPx(),
+                        z.nearCellMaxPx(), Double.isNaN(z.farCellMinPx()) ? "-"
+                                : String.format(Locale.ROOT, "%.2f-%.2f", z.farCellMinPx(), z.farCellMaxPx()),
+                        z.angleMinDeg(), z.angleMaxDeg()));
+            }
+        }
+        if (!r.falseDetections().isEmpty()) {
+            sb.append(String.format(Locale.ROOT, "%nFalse detections (an id not in view, or corners more than %.0f px from"
+                    + " that marker's true corners; any id of the dictionary); clutter: the same corridor walked looking"
+                    + " only where there is no marker, so every detection and every pose there is false:%n%n",
+                    FALSE_DETECTION_PX));
+            sb.append("| scenario | method | frames | detections | false detections | frames with a pose |\n");
+            sb.append("|---|---|---:|---:|---:|---:|\n");
+            for (FalseRow f : r.falseDetections()) {
+                sb.append(String.format(Locale.ROOT, "| %s | %s | %d | %d | %d | %d |%n", f.scenario(), f.method(),
+                        f.frames(), f.detections(), f.falseOnes(), f.posed()));
+            }
+        }
         sb.append("\nStill camera (RMS distance of the positions from their mean; bias = distance of the mean"
                 + " from the truth):\n\n");
         sb.append("| method | distance m | RMS jitter mm | bias mm |\n|---|---:|---:|---:|\n");
