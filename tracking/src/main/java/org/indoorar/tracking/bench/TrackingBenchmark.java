@@ -70,8 +70,9 @@ public final class TrackingBenchmark {
                               double medianMm, double p95Mm, double medianRotDeg) {
     }
 
-    /** One row of the timing table. */
-    public record TimingRow(String method, int width, int height, StageTimes mean, double p95TotalMs) {
+    /** One row of the timing table: mean stage times, and the median and 95th percentile of the total. */
+    public record TimingRow(String method, int width, int height, StageTimes mean, double medianTotalMs,
+                            double p95TotalMs) {
     }
 
     /** Jitter of a still camera: RMS distance of the positions from their mean, mm. */
@@ -111,6 +112,8 @@ public final class TrackingBenchmark {
     public static final double FALSE_DETECTION_PX = 3.0;
 
     private static final double FOV = 60;
+    /** Untimed passes over the timing frames before the timed one (one for OpenCV's AprilTag method, 5 frames). */
+    static final int WARM_UP_PASSES = 3;
     private static final int JPEG_QUALITY = 95;
 
     private final Options options;
@@ -325,14 +328,20 @@ public final class TrackingBenchmark {
         List<TimingRow> rows = new ArrayList<>();
         List<Method> ms = methods(sc.scene().library(), k, true, options.includeAprilTag());
         try {
-            // Warm-up: one untimed pass of every method (the JIT, OpenCV's first-call allocations).
+            // Warm-up: untimed passes of every method (the JIT, OpenCV's first-call allocations). The JIT
+            // needs a few hundred frames to settle on the small-marker reading's loops (measured: its
+            // time per frame falls for about four passes over the 60 frames, then stays), so three
+            // passes; a live tracker runs for minutes.
             for (Method m : ms) {
-                int warm = m.name().contains("apriltag") ? Math.min(5, samples.size()) : samples.size();
-                for (int i = 0; i < warm; i++) {
-                    m.poses(samples.get(i).frame());
-                }
-                if (m instanceof PipelineMethod pm) {
-                    pm.reset();
+                boolean slow = m.name().contains("apriltag");
+                int warm = slow ? Math.min(5, samples.size()) : samples.size();
+                for (int pass = 0; pass < (slow ? 1 : WARM_UP_PASSES); pass++) {
+                    for (int i = 0; i < warm; i++) {
+                        m.poses(samples.get(i).frame());
+                    }
+                    if (m instanceof PipelineMethod pm) {
+                        pm.reset();
+                    }
                 }
             }
             // Timed: the methods take turns frame by frame, so that the load of the machine (other
@@ -350,7 +359,8 @@ public final class TrackingBenchmark {
             for (int j = 0; j < ms.size(); j++) {
                 Arrays.sort(totals[j]);
                 StageTimes mean = sums[j].dividedBy(samples.size());
-                rows.add(new TimingRow(ms.get(j).name(), w, h, mean, percentile(totals[j], 0.95)));
+                rows.add(new TimingRow(ms.get(j).name(), w, h, mean, percentile(totals[j], 0.5),
+                        percentile(totals[j], 0.95)));
                 progress.printf(Locale.ROOT, "  %-22s %4dx%-4d %.2f ms/frame%n", ms.get(j).name(), w, h, mean.totalMs());
             }
         } finally {
@@ -590,14 +600,16 @@ public final class TrackingBenchmark {
     /** The report as Markdown tables. */
     public static String markdown(Report r) {
         StringBuilder sb = new StringBuilder();
-        sb.append("Stage times, milliseconds per frame (mean; p95 of the total), corridor walk:\n\n");
-        sb.append("| method | resolution | detect | read | refine | pose | fuse | smooth | total | p95 total |\n");
-        sb.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+        sb.append("Stage times, milliseconds per frame (stages: mean; total: mean, median and p95), corridor walk:\n\n");
+        sb.append("| method | resolution | detect | read | refine | pose | fuse | smooth | total | median total |"
+                + " p95 total |\n");
+        sb.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
         for (TimingRow t : r.timing()) {
             StageTimes s = t.mean();
-            sb.append(String.format(Locale.ROOT, "| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |%n",
+            sb.append(String.format(Locale.ROOT,
+                    "| %s | %dx%d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |%n",
                     t.method(), t.width(), t.height(), s.detectMs(), s.readMs(), s.refineMs(), s.poseMs(), s.fuseMs(),
-                    s.smoothMs(), s.totalMs(), t.p95TotalMs()));
+                    s.smoothMs(), s.totalMs(), t.medianTotalMs(), t.p95TotalMs()));
         }
         for (String scenario : List.of("sweep", "corridor")) {
             sb.append(scenario.equals("sweep")

@@ -588,7 +588,7 @@ final class CellModel {
             Render nextRd = null;
             Levels nextLv = null;
             double[] step = null;
-            for (int tries = 0; tries < 5 && nextRd == null; tries++) {
+            for (int tries = 0; tries < 3 && nextRd == null; tries++) {
                 step = Homography.solveDamped(jtj, jtr, lambda, npar);
                 if (step != null) {
                     double[] c2 = rd.corners.clone();
@@ -746,9 +746,9 @@ final class CellModel {
     /** Iterations of the fit at most. */
     private static final int MAX_ITERATIONS = 10;
     /** The fit ends when no corner coordinate moved more than this, pixels ... */
-    private static final double CONVERGED_PX = 5e-3;
+    private static final double CONVERGED_PX = 0.02;
     /** ... or when a step lowered the cost by less than this share. */
-    private static final double SETTLED_GAIN = 2e-3;
+    private static final double SETTLED_GAIN = 0.01;
     /** After a step moving a corner less than this (pixels), the next step reuses the derivatives. */
     private static final double FRESH_JACOBIAN_PX = 0.3;
     /** Spacing (pixels) of the grid on which the homography's derivatives by the corners are taken. */
