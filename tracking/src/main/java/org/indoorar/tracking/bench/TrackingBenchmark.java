@@ -112,8 +112,12 @@ public final class TrackingBenchmark {
     public static final double FALSE_DETECTION_PX = 3.0;
 
     private static final double FOV = 60;
-    /** Untimed passes over the timing frames before the timed one (one for OpenCV's AprilTag method, 5 frames). */
+    /** Untimed passes over the timing frames before the timed one, at least ... */
     static final int WARM_UP_PASSES = 3;
+    /** ... and for at least this long, seconds, ... */
+    static final int WARM_UP_SECONDS = 5;
+    /** ... but no more passes than this. */
+    static final int WARM_UP_MAX_PASSES = 20;
     private static final int JPEG_QUALITY = 95;
 
     private final Options options;
@@ -328,14 +332,20 @@ public final class TrackingBenchmark {
         List<TimingRow> rows = new ArrayList<>();
         List<Method> ms = methods(sc.scene().library(), k, true, options.includeAprilTag());
         try {
-            // Warm-up: untimed passes of every method (the JIT, OpenCV's first-call allocations). The JIT
-            // needs a few hundred frames to settle on the small-marker reading's loops (measured: its
-            // time per frame falls for about four passes over the 60 frames, then stays), so three
-            // passes; a live tracker runs for minutes.
+            // Warm-up: untimed passes of every method (the JIT, OpenCV's first-call allocations), at
+            // least WARM_UP_PASSES and WARM_UP_SECONDS (at most WARM_UP_MAX_PASSES). The JIT needs several
+            // hundred frames to settle on the small-marker reading's loops (measured: its time per frame
+            // falls for three to five passes over the 60 frames, then stays); a live tracker runs for
+            // minutes. OpenCV's AprilTag method: 5 frames (it is slow, and all in native code).
             for (Method m : ms) {
                 boolean slow = m.name().contains("apriltag");
                 int warm = slow ? Math.min(5, samples.size()) : samples.size();
-                for (int pass = 0; pass < (slow ? 1 : WARM_UP_PASSES); pass++) {
+                long start = System.nanoTime();
+                for (int pass = 0; pass < (slow ? 1 : WARM_UP_MAX_PASSES); pass++) {
+                    long spentNs = System.nanoTime() - start;
+                    if (!slow && pass >= WARM_UP_PASSES && spentNs >= WARM_UP_SECONDS * 1_000_000_000L) {
+                        break;
+                    }
                     for (int i = 0; i < warm; i++) {
                         m.poses(samples.get(i).frame());
                     }
@@ -600,7 +610,8 @@ public final class TrackingBenchmark {
     /** The report as Markdown tables. */
     public static String markdown(Report r) {
         StringBuilder sb = new StringBuilder();
-        sb.append("Stage times, milliseconds per frame (stages: mean; total: mean, median and p95), corridor walk:\n\n");
+        sb.append("Stage times, milliseconds per frame (stages: mean; total: mean, median and p95),"
+                + " corridor walk:\n\n");
         sb.append("| method | resolution | detect | read | refine | pose | fuse | smooth | total | median total |"
                 + " p95 total |\n");
         sb.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");

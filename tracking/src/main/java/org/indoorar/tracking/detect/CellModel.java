@@ -97,7 +97,8 @@ final class CellModel {
         on = new int[printedBits.length][4][];
         for (int id = 0; id < printedBits.length; id++) {
             if (printedBits[id].length != nBits) {
-                throw new IllegalArgumentException("code " + id + " has " + printedBits[id].length + " bits, expected " + nBits);
+                throw new IllegalArgumentException("code " + id + " has " + printedBits[id].length + " bits, expected "
+                        + nBits);
             }
             for (int r = 0; r < 4; r++) {
                 byte[] a = rotated(printedBits[id], r);
@@ -208,7 +209,7 @@ final class CellModel {
         return Homography.fromPoints(corners, cell);
     }
 
-    /** Ramp widths (cell units) of one sample spacing along u and v, from the mapping's scale at the region's centre. */
+    /** Ramp widths (cell units) of one sample spacing along u and v, from the mapping's scale at the centre. */
     private static double[] rampWidths(double[] g, Region r) {
         double cx = r.x0 + r.w / 2.0;
         double cy = r.y0 + r.h / 2.0;
@@ -312,6 +313,50 @@ final class CellModel {
         }
     }
 
+    /**
+     * {@link #blur} of a plane that is zero outside [x0, x1] x [y0, y1]: only the pixels it can reach
+     * are computed (dst must be zero elsewhere).
+     */
+    private void blur(double[] src, int off, double[] dst, int dstOff, Region r, double[] k, int x0, int x1,
+                      int y0, int y1) {
+        int w = r.w;
+        int h = r.h;
+        int rad = k.length / 2;
+        int ax = Math.max(0, x0 - rad);
+        int bx = Math.min(w - 1, x1 + rad);
+        int ay = Math.max(0, y0 - rad);
+        int by = Math.min(h - 1, y1 + rad);
+        if (bufTmp.length < w * h) {
+            bufTmp = new double[w * h];
+        }
+        double[] tmp = bufTmp;
+        for (int y = y0; y <= y1; y++) {
+            int row = off + y * w;
+            for (int x = ax; x <= bx; x++) {
+                double s = 0;
+                for (int i = -rad; i <= rad; i++) {
+                    int xx = x + i;
+                    xx = xx < 0 ? 0 : (xx >= w ? w - 1 : xx);
+                    s += k[i + rad] * src[row + xx];
+                }
+                tmp[y * w + x] = s;
+            }
+        }
+        for (int y = ay; y <= by; y++) {
+            for (int x = ax; x <= bx; x++) {
+                double s = 0;
+                for (int i = -rad; i <= rad; i++) {
+                    int yy = y + i;
+                    yy = yy < 0 ? 0 : (yy >= h ? h - 1 : yy);
+                    if (yy >= y0 && yy <= y1) {
+                        s += k[i + rad] * tmp[yy * w + x];
+                    }
+                }
+                dst[dstOff + y * w + x] = s;
+            }
+        }
+    }
+
     private double[] ensureA(int size) {
         if (bufA.length < size) {
             bufA = new double[size];
@@ -358,6 +403,14 @@ final class CellModel {
         double[] du = new double[2];
         double[] dv = new double[2];
         int outPlane = nBits + 1;
+        // each plane's support (bounding box of the pixels it covers), to blur only there
+        int[] box = new int[4 * planes];
+        for (int p = 0; p < planes; p++) {
+            box[4 * p] = Integer.MAX_VALUE;
+            box[4 * p + 1] = Integer.MIN_VALUE;
+            box[4 * p + 2] = Integer.MAX_VALUE;
+            box[4 * p + 3] = Integer.MIN_VALUE;
+        }
         for (int py = 0; py < r.h; py++) {
             for (int sy = 0; sy < SAMPLES; sy++) {
                 double y = r.y0 + py + (sy + 0.5) / SAMPLES - 0.5;
@@ -377,6 +430,19 @@ final class CellModel {
                                 int p = eu < 0 || ev < 0 || eu >= ne || ev >= ne ? outPlane : plane[ev * ne + eu];
                                 if (p >= 0) {
                                     cov[p * np + q] += wu[i] * wv[j] * inv;
+                                    int b = 4 * p;
+                                    if (px < box[b]) {
+                                        box[b] = px;
+                                    }
+                                    if (px > box[b + 1]) {
+                                        box[b + 1] = px;
+                                    }
+                                    if (py < box[b + 2]) {
+                                        box[b + 2] = py;
+                                    }
+                                    if (py > box[b + 3]) {
+                                        box[b + 3] = py;
+                                    }
                                 }
                             }
                         }
@@ -386,8 +452,11 @@ final class CellModel {
         }
         double[] k = gaussian(blur, pad);
         double[] bl = ensureB(planes * np);
+        Arrays.fill(bl, 0, planes * np, 0);
         for (int p = 0; p < planes; p++) {
-            blur(cov, p * np, bl, p * np, r, k);
+            if (box[4 * p] <= box[4 * p + 1]) {
+                blur(cov, p * np, bl, p * np, r, k, box[4 * p], box[4 * p + 1], box[4 * p + 2], box[4 * p + 3]);
+            }
         }
         // normal equations over the evaluated pixels that see (almost) nothing beyond the margin
         double cnt = 0;
@@ -645,7 +714,8 @@ final class CellModel {
             return null;
         }
         for (int i = 0; i < 4; i++) {
-            if (!(Math.hypot(rd.corners[2 * i] - corners[2 * i], rd.corners[2 * i + 1] - corners[2 * i + 1]) <= maxMovePx)) {
+            double moved = Math.hypot(rd.corners[2 * i] - corners[2 * i], rd.corners[2 * i + 1] - corners[2 * i + 1]);
+            if (!(moved <= maxMovePx)) {
                 return null;
             }
         }

@@ -22,9 +22,9 @@ import org.opencv.objdetect.Objdetect;
  * Finds the ArUco markers of one dictionary in images, with the chosen corner refinement.
  *
  * <p>The search for candidates and the decoding of their bits is OpenCV 4.9's {@code ArucoDetector}
- * with its default parameters (with {@link CornerRefinement#EDGE_FIT} and large frames, two
- * adaptive-threshold windows instead of three: {@link #LARGE_FRAME_WINDOW_MAX}); corners are then refined
- * as {@link CornerRefinement} says. With
+ * with its default parameters (with {@link CornerRefinement#EDGE_FIT}, in large frames or while the
+ * tracker predicts where the markers are, two adaptive-threshold windows instead of three:
+ * {@link #FAST_WINDOW_MAX}); corners are then refined as {@link CornerRefinement} says. With
  * {@link CornerRefinement#EDGE_FIT} (this project's method), markers too small for OpenCV's bit
  * reading, whose narrowest cells are one or two pixels wide (far away, seen obliquely), are read and
  * refined by fitting the image of their cells instead ({@link SmallMarkerReader}): both the candidates
@@ -40,12 +40,13 @@ public final class MarkerDetector implements AutoCloseable {
     public static final double APRILTAG_OFFSET_PX = 0.5;
 
     /**
-     * With {@link CornerRefinement#EDGE_FIT}, frames at least this wide ({@link #LARGE_FRAME_WIDTH})
-     * are thresholded with windows up to this size only (OpenCV's default is 23, the windows running
-     * from 3 in steps of 10): 3 and 13 pixels.
+     * With {@link CornerRefinement#EDGE_FIT}, frames at least {@link #LARGE_FRAME_WIDTH} wide, and any
+     * frame for which the tracker predicts where its markers are, are thresholded with windows up to
+     * this size only (OpenCV's default is 23, the windows running from 3 in steps of 10): 3 and 13
+     * pixels.
      */
-    public static final int LARGE_FRAME_WINDOW_MAX = 13;
-    /** Frames at least this wide (pixels) count as large ({@link #LARGE_FRAME_WINDOW_MAX}). */
+    public static final int FAST_WINDOW_MAX = 13;
+    /** Frames at least this wide (pixels) count as large ({@link #FAST_WINDOW_MAX}). */
     public static final int LARGE_FRAME_WIDTH = 1280;
 
     /**
@@ -101,7 +102,7 @@ public final class MarkerDetector implements AutoCloseable {
     private final CornerRefinement refinement;
     private final EdgeCornerRefiner edgeRefiner;
     private final ArucoDetector detector;
-    private final ArucoDetector largeFrameDetector;
+    private final ArucoDetector fastDetector;
     private final SmallMarkerReader small;
 
     /**
@@ -124,18 +125,19 @@ public final class MarkerDetector implements AutoCloseable {
         Dictionary dict = Objdetect.getPredefinedDictionary(dictionary.opencvId());
         this.detector = new ArucoDetector(dict, params);
         if (refinement == CornerRefinement.EDGE_FIT) {
-            // Large frames: two adaptive-threshold windows (3 and 13 px) instead of OpenCV's three (3, 13,
-            // 23). Each window is a full pass over the image; at 1280x720 and 1920x1080 the third found no
-            // marker the first two missed on the benchmark's views (0.8 to 6 m, up to 76 degrees off the
-            // normal, also under uneven light) and took a third of OpenCV's time. At 640x480 it still
-            // outlines a few of the smallest markers (about one in fifty at a pixel a cell), so smaller
-            // frames keep all three.
-            DetectorParameters large = new DetectorParameters();
-            large.set_cornerRefinementMethod(Objdetect.CORNER_REFINE_NONE);
-            large.set_adaptiveThreshWinSizeMax(LARGE_FRAME_WINDOW_MAX);
-            this.largeFrameDetector = new ArucoDetector(dict, large);
+            // Two adaptive-threshold windows (3 and 13 px) instead of OpenCV's three (3, 13, 23), where
+            // the third adds nothing: each window is a full pass over the image. At 1280x720 and
+            // 1920x1080 the third outlined no marker the first two missed on the benchmark's views (0.8
+            // to 6 m, up to 76 degrees off the normal, also under uneven light) and took a third of
+            // OpenCV's time. At 640x480 it outlines a few more of the smallest markers (about one in
+            // fifty at a pixel a cell), which matters when a marker is seen for the first time; while the
+            // tracker predicts where its markers are, the small-marker reading looks for those itself.
+            DetectorParameters fast = new DetectorParameters();
+            fast.set_cornerRefinementMethod(Objdetect.CORNER_REFINE_NONE);
+            fast.set_adaptiveThreshWinSizeMax(FAST_WINDOW_MAX);
+            this.fastDetector = new ArucoDetector(dict, fast);
         } else {
-            this.largeFrameDetector = detector;
+            this.fastDetector = detector;
         }
         boolean reads = refinement == CornerRefinement.EDGE_FIT && small.maxReads() + small.maxFits() > 0;
         this.small = reads ? new SmallMarkerReader(dict, small) : null;
@@ -185,20 +187,21 @@ public final class MarkerDetector implements AutoCloseable {
      * edge fit or the small-marker reading. Corners in raw image pixels.
      */
     public List<MarkerDetection> detectRough(Mat grey) {
-        return detectCandidates(grey, false).markers();
+        return detectCandidates(grey, false, false).markers();
     }
 
     /** OpenCV's detections and the candidates it rejected (see {@link #detectRough}). */
     public Candidates detectCandidates(Mat grey) {
-        return detectCandidates(grey, true);
+        return detectCandidates(grey, true, false);
     }
 
-    private Candidates detectCandidates(Mat grey, boolean withRejected) {
+    private Candidates detectCandidates(Mat grey, boolean withRejected, boolean predicted) {
         List<Mat> corners = new ArrayList<>();
         List<Mat> rejected = new ArrayList<>();
         Mat ids = new Mat();
         try {
-            (grey.cols() >= LARGE_FRAME_WIDTH ? largeFrameDetector : detector).detectMarkers(grey, corners, ids, rejected);
+            boolean fast = grey.cols() >= LARGE_FRAME_WIDTH || (predicted && small != null);
+            (fast ? fastDetector : detector).detectMarkers(grey, corners, ids, rejected);
             List<MarkerDetection> out = new ArrayList<>(corners.size());
             float[] xy = new float[8];
             int[] id = new int[1];
@@ -250,7 +253,8 @@ public final class MarkerDetector implements AutoCloseable {
      */
     public Detections detectAll(Mat grey, CameraIntrinsics intrinsics, Set<Integer> wanted, List<Expected> expected) {
         long t0 = System.nanoTime();
-        Candidates cands = detectCandidates(grey, small != null);
+        boolean predicted = expected != null && !expected.isEmpty();
+        Candidates cands = detectCandidates(grey, small != null, predicted);
         long t1 = System.nanoTime();
         List<MarkerDetection> done = new ArrayList<>();
         List<MarkerDetection> toRefine = new ArrayList<>();
@@ -281,14 +285,15 @@ public final class MarkerDetector implements AutoCloseable {
                 }
             }
             List<double[]> hints = new ArrayList<>();
+            List<Expected> unfound = new ArrayList<>();
             if (expected != null) {
                 for (Expected e : expected) {
                     if (!byId.containsKey(e.markerId())) {
                         hints.add(new double[] {e.x(), e.y()});
+                        unfound.add(e);
                     }
                 }
             }
-            boolean predicted = expected != null && !expected.isEmpty();
             double radius = EXPECTED_RADIUS_SHARE * grey.cols();
             List<double[]> tries = new ArrayList<>();
             for (double[] c : cands.rejected()) {
@@ -305,7 +310,10 @@ public final class MarkerDetector implements AutoCloseable {
                 }
                 reads++;
                 tried++;
-                Optional<SmallMarkerReader.Read> r = small.read(patch(grey, c), c, null, wanted, fits);
+                Expected e = predicted ? nearestUnfound(c, unfound, byId, radius) : null;
+                Optional<SmallMarkerReader.Read> r = e != null
+                        ? small.readAs(patch(grey, c), c, e.markerId(), e.corners(), wanted, fits)
+                        : small.read(patch(grey, c), c, null, wanted, fits);
                 if (r.isPresent() && !byId.containsKey(r.get().detection().markerId())) {
                     MarkerDetection d = r.get().detection();
                     done.add(d);
@@ -377,6 +385,29 @@ public final class MarkerDetector implements AutoCloseable {
         double minY = Math.min(Math.min(c[1], c[3]), Math.min(c[5], c[7]));
         double maxY = Math.max(Math.max(c[1], c[3]), Math.max(c[5], c[7]));
         return GreyPatch.copy(grey, minX - pad, minY - pad, maxX + pad, maxY + pad);
+    }
+
+    /**
+     * The expected marker, not found yet and with predicted corners, whose predicted centre lies
+     * nearest a candidate, if within {@code radius} plus twice the candidate's size; else null.
+     */
+    private static Expected nearestUnfound(double[] c, List<Expected> unfound, Map<Integer, MarkerDetection> found,
+                                           double radius) {
+        double[] m = SmallMarkerReader.centre(c);
+        double size = 0;
+        for (int i = 0; i < 4; i++) {
+            size = Math.max(size, Math.hypot(c[2 * i] - m[0], c[2 * i + 1] - m[1]));
+        }
+        Expected best = null;
+        double bestDist = radius + 2 * size;
+        for (Expected e : unfound) {
+            double d = Math.hypot(e.x() - m[0], e.y() - m[1]);
+            if (e.corners() != null && !found.containsKey(e.markerId()) && d <= bestDist) {
+                best = e;
+                bestDist = d;
+            }
+        }
+        return best;
     }
 
     /** Whether a point lies inside any detection's quadrilateral. */

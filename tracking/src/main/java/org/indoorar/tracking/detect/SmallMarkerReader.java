@@ -140,7 +140,8 @@ public final class SmallMarkerReader {
         double shortest = Double.MAX_VALUE;
         for (int i = 0; i < 4; i++) {
             int j = (i + 1) % 4;
-            shortest = Math.min(shortest, Math.hypot(corners[2 * j] - corners[2 * i], corners[2 * j + 1] - corners[2 * i + 1]));
+            shortest = Math.min(shortest,
+                    Math.hypot(corners[2 * j] - corners[2 * i], corners[2 * j + 1] - corners[2 * i + 1]));
         }
         double cell = shortest / cellsPerSide;
         return cell >= settings.minCellPx() && cell <= settings.maxCellPx();
@@ -182,6 +183,35 @@ public final class SmallMarkerReader {
             rot = r0.secondRotation();
         }
         return fitAndVerify(img, c, id, rot, wanted, fits);
+    }
+
+    /**
+     * Reads a candidate near where the tracker expects a library marker as that marker: its code is
+     * fitted straight away, in the rotation whose corners lie nearest the predicted ones, then read
+     * (the whole dictionary competes; another code that explains it better is fitted once more).
+     *
+     * @param corners   candidate corners, raw pixels (OpenCV's polygon; any start, either orientation)
+     * @param id        the expected marker's id
+     * @param predicted its predicted corners, raw pixels, printed order
+     * @param wanted    the ids that may be accepted (null: any)
+     */
+    Optional<Read> readAs(GreyPatch img, double[] corners, int id, double[] predicted, Set<Integer> wanted,
+                          int[] fits) {
+        double[] c = grown(clockwise(corners), POLYGON_INSET_PX);
+        int best = 0;
+        double bestDist = Double.POSITIVE_INFINITY;
+        for (int r = 0; r < 4; r++) {
+            double d = 0;
+            for (int i = 0; i < 4; i++) {
+                int k = (i + r) % 4;
+                d += Math.hypot(c[2 * k] - predicted[2 * i], c[2 * k + 1] - predicted[2 * i + 1]);
+            }
+            if (d < bestDist) {
+                bestDist = d;
+                best = r;
+            }
+        }
+        return fitAndVerify(img, c, id, best, wanted, fits);
     }
 
     /**
