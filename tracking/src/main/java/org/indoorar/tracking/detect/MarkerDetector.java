@@ -240,11 +240,13 @@ public final class MarkerDetector implements AutoCloseable {
      * the small-marker reading of the small detections and of the rejected candidates; the edge fit of
      * the rest (or OpenCV's refinement as chosen).
      *
-     * <p>With {@code expected} markers (the tracker has a recent pose), a rejected candidate is read
-     * only near where an expected marker not yet found in this frame should be (within
-     * {@link #EXPECTED_RADIUS_SHARE} of the image width plus twice the candidate's size): clutter
-     * elsewhere costs nothing. Without (searching, or lost), every small candidate may be read, the
-     * larger first, up to {@link SmallMarkerReader.Settings#maxReads()}.
+     * <p>With {@code expected} markers (the tracker has a recent pose), OpenCV thresholds with two
+     * windows ({@link #FAST_WINDOW_MAX}); a rejected candidate is read only near where an expected
+     * marker not yet found in this frame should be (within {@link #EXPECTED_RADIUS_SHARE} of the image
+     * width plus twice the candidate's size), as that marker, so clutter elsewhere costs nothing; and an
+     * expected marker OpenCV did not outline is looked for at its predicted corners. Without (searching,
+     * or lost), every small candidate may be read, the larger first, up to
+     * {@link SmallMarkerReader.Settings#maxReads()}.
      *
      * @param grey       8-bit grey image
      * @param intrinsics the camera, for the lens distortion of the edge fit (null: none)

@@ -22,9 +22,13 @@ import org.opencv.objdetect.Dictionary;
  * <p>How, for each small candidate (OpenCV's rejected candidates and its own small detections, whose
  * narrowest cell is between {@link Settings#minCellPx()} and {@link Settings#maxCellPx()}):
  * <ol>
- * <li>read it at OpenCV's corners: every code and rotation of the dictionary fitted to its pixels;</li>
- * <li>fit the image of the best code (a wanted id among the two best readings) to the pixels: corners,
- * blur and grey levels ({@link CellModel#fit});</li>
+ * <li>read it at OpenCV's corners (grown by the half pixel they lie inside the edges): every code and
+ * rotation of the dictionary fitted to its pixels ({@link #read}); OpenCV's own detections skip this,
+ * their code is known, and so do candidates near where the tracker expects a library marker not yet
+ * found, which are taken as that marker ({@link #readAs});</li>
+ * <li>fit the image of that code (a wanted id among the two best readings, if it already explains the
+ * pixels to a quarter of the contrast) to the pixels: corners, blur and grey levels
+ * ({@link CellModel#fit});</li>
  * <li>read it again at the fitted corners; if another code now wins, fit that one once more;</li>
  * <li>accept it only when the final reading is the fitted code, a wanted id (the library's), and the
  * evidence is strong: the residual is a small share of the contrast ({@link Settings#maxResidualShare()}),
@@ -33,11 +37,13 @@ import org.opencv.objdetect.Dictionary;
  * log-likelihood ratio; a true marker a pixel a cell wide beats the runner-up by thousands, clutter that
  * OpenCV took for a candidate by tens at most).</li>
  * </ol>
- * An accepted marker keeps the fitted corners (in printed order): they are already refined.
+ * A library marker that the last pose puts in the image but OpenCV did not outline at all is looked
+ * for at its predicted corners ({@link #search}: aligned by whole pixels, then fitted and read the
+ * same way). An accepted marker keeps the fitted corners (in printed order): they are already refined.
  *
- * <p>Cost: reading a candidate takes about 0.2 ms, fitting one about 1 ms; {@link Settings#maxReads()}
+ * <p>Cost: reading a candidate takes about 0.2 ms, fitting one 0.6 to 1 ms; {@link Settings#maxReads()}
  * and {@link Settings#maxFits()} bound the work per frame. Candidates near where the tracker expects a
- * library marker (hints) go first, then the larger ones.
+ * library marker go first, then the larger ones.
  *
  * <p>Not thread-safe (the cell model keeps buffers); one per detector.
  */
