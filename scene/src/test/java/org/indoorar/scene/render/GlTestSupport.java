@@ -79,4 +79,24 @@ public final class GlTestSupport {
         }
         return n;
     }
+
+    /** The colour of {@link #gradientFrame}'s texel at column x, row y (top row 0): red across, green down. */
+    public static int[] gradientTexel(int w, int h, int x, int y) {
+        return new int[] {x * 255 / (w - 1), y * 255 / (h - 1), 0};
+    }
+
+    /** A w x h video frame whose every texel is {@link #gradientTexel}: where each pixel came from shows. */
+    public static org.indoorar.scene.aug.VideoFrame gradientFrame(int w, int h) {
+        byte[] rgb = new byte[w * h * 3];
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                int[] c = gradientTexel(w, h, x, y);
+                int i = (y * w + x) * 3;
+                rgb[i] = (byte) c[0];
+                rgb[i + 1] = (byte) c[1];
+                rgb[i + 2] = (byte) c[2];
+            }
+        }
+        return org.indoorar.scene.aug.VideoFrame.of(w, h, rgb, 0);
+    }
 }

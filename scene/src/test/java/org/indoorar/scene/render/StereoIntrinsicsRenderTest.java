@@ -232,21 +232,11 @@ class StereoIntrinsicsRenderTest {
 
     /** The gradient frame's colour at column x, row y (top row 0): red across, green down. */
     private static int[] texel(int x, int y) {
-        return new int[] {x * 255 / (W - 1), y * 255 / (H - 1), 0};
+        return GlTestSupport.gradientTexel(W, H, x, y);
     }
 
     private static VideoFrame gradient() {
-        byte[] rgb = new byte[W * H * 3];
-        for (int y = 0; y < H; y++) {
-            for (int x = 0; x < W; x++) {
-                int[] c = texel(x, y);
-                int i = (y * W + x) * 3;
-                rgb[i] = (byte) c[0];
-                rgb[i + 1] = (byte) c[1];
-                rgb[i + 2] = (byte) c[2];
-            }
-        }
-        return VideoFrame.of(W, H, rgb, 0);
+        return GlTestSupport.gradientFrame(W, H);
     }
 
     private static boolean anyBall(int[] c) {
