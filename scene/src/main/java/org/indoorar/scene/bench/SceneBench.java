@@ -178,6 +178,7 @@ public final class SceneBench {
         CountDownLatch done = new CountDownLatch(1);
         AtomicReference<Render> result = new AtomicReference<>();
         AtomicReference<Throwable> error = new AtomicReference<>();
+        AtomicReference<Thread> renderThread = new AtomicReference<>();
         SimpleApplication app = new SimpleApplication() {
             private int frame;
             private long start;
@@ -227,6 +228,7 @@ public final class SceneBench {
 
             @Override
             public void handleError(String errMsg, Throwable t) {
+                renderThread.set(Thread.currentThread());
                 error.set(t == null ? new IllegalStateException(errMsg) : t);
                 done.countDown(); // a failed context never reaches destroy()
                 stop();
@@ -234,6 +236,7 @@ public final class SceneBench {
 
             @Override
             public void destroy() {
+                renderThread.set(Thread.currentThread());
                 super.destroy();
                 done.countDown();
             }
@@ -250,6 +253,12 @@ public final class SceneBench {
         if (!done.await(300, TimeUnit.SECONDS)) {
             app.stop();
             return new Render(Double.NaN, "render timed out");
+        }
+        // destroy() runs before the thread terminates GLFW: let it finish before any other
+        // application in this JVM starts one (see OffscreenRenderer)
+        Thread rt = renderThread.get();
+        if (rt != null) {
+            rt.join(TimeUnit.SECONDS.toMillis(60));
         }
         if (result.get() != null) {
             return result.get();

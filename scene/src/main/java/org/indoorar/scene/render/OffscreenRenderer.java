@@ -93,16 +93,19 @@ public final class OffscreenRenderer implements AutoCloseable {
         try {
             if (!app.ready.await(TIMEOUT_S, TimeUnit.SECONDS)) {
                 app.stop(false);
+                join(app);
                 throw new GlUnavailableException("offscreen OpenGL context did not start in " + TIMEOUT_S + " s", null);
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             app.stop(false);
+            join(app);
             throw new GlUnavailableException("interrupted while starting OpenGL", e);
         }
         Throwable err = app.error.get();
         if (err != null) {
             app.stop(false);
+            join(app);
             throw new GlUnavailableException("cannot create an OpenGL context: " + err, err);
         }
         return new OffscreenRenderer(app);
@@ -187,6 +190,25 @@ public final class OffscreenRenderer implements AutoCloseable {
     @Override
     public void close() {
         app.stop(true);
+        join(app);
+    }
+
+    /**
+     * Waits until the application's render thread has ended. jME's stop returns once the context
+     * reports it is destroyed, before the thread has terminated GLFW; a new application whose
+     * thread initialised GLFW meanwhile crashed the JVM in glfwCreateWindow (a null X display in
+     * XGetXCBConnection). GLFW is global to the process: one application at a time, start to end.
+     */
+    private static void join(App app) {
+        Thread t = app.thread;
+        if (t == null || t == Thread.currentThread()) {
+            return;
+        }
+        try {
+            t.join(TimeUnit.SECONDS.toMillis(TIMEOUT_S));
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
     }
 
     /** The application: no default states; a last post view grabs frames. */
@@ -194,6 +216,8 @@ public final class OffscreenRenderer implements AutoCloseable {
         final CountDownLatch ready = new CountDownLatch(1);
         final AtomicReference<Throwable> error = new AtomicReference<>();
         final Grabber grabber = new Grabber();
+        /** The render thread, once it has run any of our code. */
+        volatile Thread thread;
 
         App() {
             super((AppState[]) null);
@@ -201,6 +225,7 @@ public final class OffscreenRenderer implements AutoCloseable {
 
         @Override
         public void simpleInitApp() {
+            thread = Thread.currentThread();
             ready.countDown();
         }
 
@@ -211,6 +236,7 @@ public final class OffscreenRenderer implements AutoCloseable {
 
         @Override
         public void handleError(String errMsg, Throwable t) {
+            thread = Thread.currentThread();
             error.compareAndSet(null, t != null ? t : new IllegalStateException(errMsg));
             ready.countDown();
             CompletableFuture<BufferedImage> f = grabber.pending.getAndSet(null);
