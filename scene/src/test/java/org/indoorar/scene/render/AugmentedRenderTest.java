@@ -56,9 +56,7 @@ class AugmentedRenderTest {
             view = new SceneViewState(scene, true);
             view.setBackground(ColorRGBA.Black);
             r.app().getStateManager().attach(view);
-            r.app().getCamera().setFrustumPerspective(60, W / (float) H, 0.05f, 100);
-            r.app().getCamera().setLocation(scene.site().worldToJme(new Vec3(300_008, 5_000_020, 21.5)));
-            r.app().getCamera().lookAtDirection(new Vector3f(1, 0, 0), Vector3f.UNIT_Y);
+            GlTestSupport.lookEastAtTheRoom(r, scene);
         });
     }
 

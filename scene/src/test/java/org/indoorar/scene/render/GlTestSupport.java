@@ -99,4 +99,16 @@ public final class GlTestSupport {
         }
         return org.indoorar.scene.aug.VideoFrame.of(w, h, rgb, 0);
     }
+
+    /**
+     * Aims the application's camera (60 degrees, near 0.05 m) 2 m west of the test room
+     * ({@link TestModels#room}), at eye height 1.5 m, looking east at the red wall W-1, the blue
+     * wall W-2 on the left (north). Call on the render thread.
+     */
+    public static void lookEastAtTheRoom(OffscreenRenderer r, org.indoorar.scene.graph.SceneGraph scene) {
+        com.jme3.renderer.Camera cam = r.app().getCamera();
+        cam.setFrustumPerspective(60, r.width() / (float) r.height(), 0.05f, 100);
+        cam.setLocation(scene.site().worldToJme(new org.indoorar.config.geom.Vec3(300_008, 5_000_020, 21.5)));
+        cam.lookAtDirection(new com.jme3.math.Vector3f(1, 0, 0), com.jme3.math.Vector3f.UNIT_Y);
+    }
 }

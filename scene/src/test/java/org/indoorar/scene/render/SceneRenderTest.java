@@ -37,10 +37,7 @@ class SceneRenderTest {
             SceneViewState view = new SceneViewState(scene, false);
             view.setBackground(ColorRGBA.Black);
             r.app().getStateManager().attach(view);
-            // Eye 2 m west of the room looking east at the red wall W-1, blue wall W-2 on the left (north).
-            r.app().getCamera().setFrustumPerspective(60, W / (float) H, 0.05f, 100);
-            r.app().getCamera().setLocation(scene.site().worldToJme(new Vec3(300_008, 5_000_020, 21.5)));
-            r.app().getCamera().lookAtDirection(new Vector3f(1, 0, 0), Vector3f.UNIT_Y);
+            GlTestSupport.lookEastAtTheRoom(r, scene);
         });
     }
 
@@ -117,10 +114,7 @@ class SceneRenderTest {
             r.app().getCamera().lookAtDirection(new Vector3f(-1, 0, 0), Vector3f.UNIT_Y);
         });
         BufferedImage east = render(DisplayStyle.DEFAULT, "room-lit-from-east");
-        r.run(() -> {
-            r.app().getCamera().setLocation(scene.site().worldToJme(new Vec3(300_008, 5_000_020, 21.5)));
-            r.app().getCamera().lookAtDirection(new Vector3f(1, 0, 0), Vector3f.UNIT_Y);
-        });
+        r.run(() -> GlTestSupport.lookEastAtTheRoom(r, scene));
         int[] w = rgb(west, W / 2, H / 2);
         int[] e = rgb(east, W / 2, H / 2);
         assertThat(w[0]).as("sun-lit red %s", java.util.Arrays.toString(w)).isGreaterThan(40);
