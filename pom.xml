@@ -47,12 +47,15 @@
     <logback.version>1.5.18</logback.version>
     <junit.version>5.13.4</junit.version>
     <assertj.version>3.27.6</assertj.version>
+    <archunit.version>1.5.0</archunit.version>
+    <jazzer.version>0.30.0</jazzer.version>
   </properties>
 
   <dependencyManagement>
     <dependencies>
       <!-- our modules -->
       <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><version>${project.version}</version></dependency>
+      <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><version>${project.version}</version><type>test-jar</type></dependency>
       <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-config</artifactId><version>${project.version}</version></dependency>
       <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-gltf</artifactId><version>${project.version}</version></dependency>
       <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-tracking</artifactId><version>${project.version}</version></dependency>
@@ -92,6 +95,8 @@
       <!-- tests -->
       <dependency><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter</artifactId><version>${junit.version}</version></dependency>
       <dependency><groupId>org.assertj</groupId><artifactId>assertj-core</artifactId><version>${assertj.version}</version></dependency>
+      <dependency><groupId>com.tngtech.archunit</groupId><artifactId>archunit-junit5</artifactId><version>${archunit.version}</version></dependency>
+      <dependency><groupId>com.code-intelligence</groupId><artifactId>jazzer-junit</artifactId><version>${jazzer.version}</version></dependency>
     </dependencies>
   </dependencyManagement>
 

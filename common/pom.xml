@@ -9,5 +9,18 @@
     <version>0.1.0-SNAPSHOT</version>
   </parent>
   <artifactId>indoorar-common</artifactId>
-  <name>IndoorAR common: what every module needs (atomic file writes); depends on nothing</name>
+  <name>IndoorAR common: the shared vocabulary (geometry, poses, the pose CSV, the site frame, input errors, atomic writes); depends on no other module</name>
+
+  <dependencies>
+    <dependency><groupId>org.joml</groupId><artifactId>joml</artifactId></dependency>
+  </dependencies>
+
+  <build>
+    <plugins>
+      <!-- the test helpers (shared real data) are a test jar that every module's tests use -->
+      <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId>
+        <executions><execution><goals><goal>test-jar</goal></goals></execution></executions>
+      </plugin>
+    </plugins>
+  </build>
 </project>

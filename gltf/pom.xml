@@ -18,5 +18,6 @@
     <dependency><groupId>org.jmonkeyengine</groupId><artifactId>jme3-core</artifactId><scope>test</scope></dependency>
     <dependency><groupId>org.jmonkeyengine</groupId><artifactId>jme3-desktop</artifactId><scope>test</scope></dependency>
     <dependency><groupId>org.jmonkeyengine</groupId><artifactId>jme3-plugins</artifactId><scope>test</scope></dependency>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><type>test-jar</type><scope>test</scope></dependency>
   </dependencies>
 </project>

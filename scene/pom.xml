@@ -21,5 +21,6 @@
     <dependency><groupId>org.jmonkeyengine</groupId><artifactId>jme3-plugins</artifactId></dependency>
     <dependency><groupId>org.joml</groupId><artifactId>joml</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><type>test-jar</type><scope>test</scope></dependency>
   </dependencies>
 </project>

@@ -1,6 +1,8 @@
 package org.indoorar.gltf;
 
 import java.util.Objects;
+import org.indoorar.common.geom.SiteFrame;
+import org.indoorar.common.geom.Vec3;
 
 /**
  * Where a .glb's site-local coordinates sit in the world, in double precision: a site-local
@@ -31,9 +33,20 @@ public record Origin(double easting, double northing, double height, String crs)
         return new Origin(0, 0, 0, null);
     }
 
-    /** World point of a site-local glTF point (E, N, H). */
+    /** The site frame of this origin: where the world <-> site arithmetic is done. */
+    public SiteFrame siteFrame() {
+        return new SiteFrame(easting, northing, height);
+    }
+
+    /** The origin of a site frame, with the CRS its world is in. */
+    public static Origin of(SiteFrame frame, String crs) {
+        return new Origin(frame.easting(), frame.northing(), frame.height(), crs);
+    }
+
+    /** World point (E, N, H) of a site-local glTF point. */
     public double[] toWorld(double x, double y, double z) {
-        return new double[] {easting + x, northing - z, height + y};
+        Vec3 w = siteFrame().yUpToWorld(x, y, z);
+        return new double[] {w.x(), w.y(), w.z()};
     }
 
     @Override

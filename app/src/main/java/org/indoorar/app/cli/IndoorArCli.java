@@ -2,6 +2,7 @@ package org.indoorar.app.cli;
 
 import java.awt.AWTError;
 import java.io.PrintWriter;
+import org.indoorar.common.error.InputException;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import picocli.CommandLine;
@@ -184,7 +185,10 @@ public final class IndoorArCli implements Runnable {
     private static int handleExecutionException(Exception ex, CommandLine cmd,
                                                 CommandLine.ParseResult parseResult) {
         PrintWriter err = cmd.getErr();
-        if (ex instanceof UserError) {
+        if (ex instanceof InputException) {
+            // bad input of any module (marker library, VRML, GIS, glTF, intrinsics, pose CSV, an
+            // option): one line per problem, no stack trace
+            LOG.debug("bad input in '{}'", cmd.getCommandName(), ex);
             err.println(cmd.getCommandSpec().qualifiedName() + ": " + ex.getMessage());
             err.flush();
             return ExitCodes.BAD_INPUT;

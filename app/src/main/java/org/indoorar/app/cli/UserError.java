@@ -1,5 +1,6 @@
 package org.indoorar.app.cli;
 
+import org.indoorar.common.error.InputException;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.DirectoryNotEmptyException;
 import java.nio.file.FileAlreadyExistsException;
@@ -8,16 +9,18 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.NotDirectoryException;
 
 /**
- * An error in what the user gave (a file, an option, a value): printed as one line on stderr,
- * without a stack trace, and the command exits with {@link ExitCodes#BAD_INPUT}.
+ * An error in what the user gave on the command line (an option, a value, a file that is missing):
+ * the command line's own {@link InputException}. Like every bad-input error of the modules, it is
+ * printed as one line on stderr, without a stack trace, and the command exits with
+ * {@link ExitCodes#BAD_INPUT} (see {@code IndoorArCli}'s one exception mapper).
  *
  * <p>The message should name the file, line and column where the input is wrong, when there is one.
  */
-public class UserError extends RuntimeException {
+public class UserError extends InputException {
     private static final long serialVersionUID = 1L;
 
     public UserError(String message) {
-        super(message);
+        super(message, null);
     }
 
     public UserError(String message, Throwable cause) {

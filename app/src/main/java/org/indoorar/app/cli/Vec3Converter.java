@@ -1,6 +1,6 @@
 package org.indoorar.app.cli;
 
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import picocli.CommandLine.ITypeConverter;
 import picocli.CommandLine.TypeConversionException;
 

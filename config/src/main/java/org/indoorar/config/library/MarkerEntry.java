@@ -2,8 +2,8 @@ package org.indoorar.config.library;
 
 import java.util.List;
 import java.util.Objects;
-import org.indoorar.config.geom.Pose;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Vec3;
 import org.joml.Matrix3d;
 import org.joml.Matrix4d;
 import org.joml.Matrix4dc;
@@ -155,7 +155,7 @@ public record MarkerEntry(int markerId, String linkId, String caption, double si
         Quaterniond q = new Quaterniond().setFromNormalized(rWm.mul(rMc));
         Quaterniond adjust = new Quaterniond().rotationZYX(rotation.z(), rotation.y(), rotation.x());
         q.premul(adjust).normalize();
-        return new Pose(Vec3.of(position), org.indoorar.config.geom.Quat.of(q));
+        return new Pose(Vec3.of(position), org.indoorar.common.geom.Quat.of(q));
     }
 
     /**

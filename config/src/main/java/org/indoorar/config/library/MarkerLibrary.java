@@ -6,7 +6,7 @@ import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
 import java.util.Set;
-import org.indoorar.config.geom.Pose;
+import org.indoorar.common.geom.Pose;
 import org.joml.Matrix4dc;
 
 /**

@@ -30,7 +30,7 @@ import javax.xml.transform.sax.SAXSource;
 import javax.xml.validation.Schema;
 import javax.xml.validation.SchemaFactory;
 import org.indoorar.common.io.AtomicFiles;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.config.library.xml.XmlMarker;
 import org.indoorar.config.library.xml.XmlMarkerLibrary;
 import org.indoorar.config.library.xml.XmlVec;

@@ -1,7 +1,7 @@
 package org.indoorar.config.placement;
 
 import java.util.Locale;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.config.library.MarkerEntry;
 
 /**

@@ -1,5 +1,6 @@
 package org.indoorar.gis.extrude;
 
+import org.indoorar.common.geom.Vec3;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -86,7 +87,7 @@ public final class CampusGlb {
         for (PointObject p : c.points()) {
             double half = Math.toRadians(-p.headingDeg()) / 2; // about glTF +y (up): heading clockwise from north
             Node n = new Node(p.id(), List.of(),
-                    new double[] {p.x() - o.easting(), p.z() - o.height(), -(p.y() - o.northing())},
+                    o.siteFrame().worldToYUp(new Vec3(p.x(), p.y(), p.z())).toArray(),
                     new double[] {0, Math.sin(half), 0, Math.cos(half)},
                     new double[] {p.scale(), p.scale(), p.scale()}, -1, -1,
                     Map.of("kind", p.kind(), "model", p.model()));
@@ -118,7 +119,7 @@ public final class CampusGlb {
         for (int i = 1; i < uv.length; i += 2) {
             uv[i] = -uv[i];
         }
-        prims.add(new Primitive(PrimitiveMode.TRIANGLES, m.siteLocalPositions(o.easting(), o.northing(), o.height()),
+        prims.add(new Primitive(PrimitiveMode.TRIANGLES, m.siteLocalPositions(o.siteFrame()),
                 m.siteLocalNormals(), uv, null, m.indices(), material));
     }
 }

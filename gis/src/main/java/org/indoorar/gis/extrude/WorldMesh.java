@@ -1,5 +1,6 @@
 package org.indoorar.gis.extrude;
 
+import org.indoorar.common.geom.SiteFrame;
 import java.util.Objects;
 
 /**
@@ -48,12 +49,14 @@ public record WorldMesh(String name, double[] positions, float[] normals, float[
      * z = -(N - N0). The subtraction is done in double before the cast, so a site origin near
      * the data keeps millimetres.
      */
-    public float[] siteLocalPositions(double e0, double n0, double h0) {
+    public float[] siteLocalPositions(SiteFrame site) {
         float[] out = new float[positions.length];
+        double[] yUp = new double[3];
         for (int i = 0; i < positions.length; i += 3) {
-            out[i] = (float) (positions[i] - e0);
-            out[i + 1] = (float) (positions[i + 2] - h0);
-            out[i + 2] = (float) -(positions[i + 1] - n0);
+            site.worldToYUp(positions[i], positions[i + 1], positions[i + 2], yUp, 0);
+            out[i] = (float) yUp[0];
+            out[i + 1] = (float) yUp[1];
+            out[i + 2] = (float) yUp[2];
         }
         return out;
     }

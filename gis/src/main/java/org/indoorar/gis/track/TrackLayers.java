@@ -22,7 +22,12 @@ import mil.nga.geopackage.features.user.FeatureTableMetadata;
 import mil.nga.geopackage.geom.GeoPackageGeometryData;
 import mil.nga.geopackage.srs.SpatialReferenceSystem;
 import mil.nga.sf.GeometryType;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.common.io.AtomicFiles;
+import org.indoorar.common.pose.PoseCsv;
+import org.indoorar.common.pose.TrackedPose;
 import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.crs.CrsTransform;
@@ -55,7 +60,7 @@ public final class TrackLayers {
     }
 
     /** Writes the track in the format the file's extension names ({@code .gpkg} or {@code .geojson}). */
-    public static void write(List<TrackPoint> track, Crs site, Path file) throws IOException {
+    public static void write(List<TrackedPose> track, Crs site, Path file) throws IOException {
         String n = file.getFileName().toString().toLowerCase(Locale.ROOT);
         if (n.endsWith(".gpkg")) {
             writeGeoPackage(track, site, file);
@@ -67,7 +72,7 @@ public final class TrackLayers {
     }
 
     /** Reads a track layer (GeoPackage or GeoJSON) back in the site CRS, ordered by frame. */
-    public static List<TrackPoint> read(Path file, Crs site) throws IOException, GisDataException {
+    public static List<TrackedPose> read(Path file, Crs site) throws IOException, GisDataException {
         String n = file.getFileName().toString().toLowerCase(Locale.ROOT);
         FeatureLayer layer;
         if (n.endsWith(".gpkg")) {
@@ -91,16 +96,20 @@ public final class TrackLayers {
     }
 
     /** The track points of a layer written by this class (already in the site CRS). */
-    public static List<TrackPoint> fromLayer(FeatureLayer layer) throws GisDataException {
-        List<TrackPoint> out = new ArrayList<>();
+    public static List<TrackedPose> fromLayer(FeatureLayer layer) throws GisDataException {
+        List<TrackedPose> out = new ArrayList<>();
         for (Feature f : layer.features()) {
             String where = layer.source() + ": layer '" + layer.name() + "', feature '" + f.id() + "': ";
-            long frame = whole(f, "frame", where);
+            long frameNo = whole(f, "frame", where);
+            if (frameNo < 0 || frameNo > Integer.MAX_VALUE) {
+                throw new GisDataException(where + "frame " + frameNo + " is not a frame index (0 to " + Integer.MAX_VALUE + ")");
+            }
+            int frame = (int) frameNo;
             long time = whole(f, "time_ms", where);
             Object tr = f.attributes().get("tracked");
             boolean tracked = tr instanceof Boolean b ? b : tr instanceof Number num && num.longValue() != 0;
             if (!tracked) {
-                out.add(TrackPoint.lost(frame, time));
+                out.add(TrackedPose.untracked(frame, time));
                 continue;
             }
             if (!(f.geometry() instanceof Point p) || p.isEmpty()) {
@@ -118,10 +127,17 @@ public final class TrackLayers {
                     }
                 }
             }
-            out.add(new TrackPoint(frame, time, true, c.x, c.y, Double.isNaN(c.getZ()) ? 0 : c.getZ(),
-                    real(f, "qw", where), real(f, "qx", where), real(f, "qy", where), real(f, "qz", where), markers));
+            Quat q = new Quat(real(f, "qw", where), real(f, "qx", where), real(f, "qy", where), real(f, "qz", where));
+            double norm = Math.sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
+            if (Math.abs(norm - 1) > PoseCsv.QUATERNION_NORM_TOLERANCE) {
+                throw new GisDataException(where + String.format(Locale.ROOT,
+                        "the quaternion (qw, qx, qy, qz) must have norm 1, it has %.9f", norm));
+            }
+            q = new Quat(q.w() / norm, q.x() / norm, q.y() / norm, q.z() / norm);
+            Vec3 centre = new Vec3(c.x, c.y, Double.isNaN(c.getZ()) ? 0 : c.getZ());
+            out.add(new TrackedPose(frame, time, true, new Pose(centre, q), markers));
         }
-        out.sort(Comparator.comparingLong(TrackPoint::frame));
+        out.sort(Comparator.comparingInt(TrackedPose::frame));
         return out;
     }
 
@@ -142,7 +158,7 @@ public final class TrackLayers {
     }
 
     /** RFC 7946 GeoJSON: WGS 84 longitude, latitude; z as in the world. Written atomically. */
-    public static void writeGeoJson(List<TrackPoint> track, Crs site, Path file) throws IOException {
+    public static void writeGeoJson(List<TrackedPose> track, Crs site, Path file) throws IOException {
         CrsTransform toWgs = CrsTransform.create(site, Crs.WGS84);
         AtomicFiles.write(file, tmp -> {
             try (JsonGenerator g = JSON.createGenerator(tmp.toFile(), JsonEncoding.UTF8)) {
@@ -151,7 +167,7 @@ public final class TrackLayers {
                 g.writeStringField("name", TABLE);
                 g.writeArrayFieldStart("features");
                 double[] xy = new double[2];
-                for (TrackPoint t : track) {
+                for (TrackedPose t : track) {
                     g.writeStartObject();
                     g.writeStringField("type", "Feature");
                     g.writeNumberField("id", t.frame());
@@ -166,25 +182,27 @@ public final class TrackLayers {
                         g.writeNumberField("heading_deg", h);
                     }
                     g.writeStringField("markers", markersText(t));
-                    for (String q : new String[] {"qw", "qx", "qy", "qz"}) {
-                        double v = q.equals("qw") ? t.qw() : q.equals("qx") ? t.qx() : q.equals("qy") ? t.qy() : t.qz();
-                        if (t.tracked()) {
-                            g.writeNumberField(q, v);
+                    Quat q = t.tracked() ? t.pose().rotation() : null;
+                    double[] qv = q == null ? null : new double[] {q.w(), q.x(), q.y(), q.z()};
+                    String[] qn = {"qw", "qx", "qy", "qz"};
+                    for (int k = 0; k < 4; k++) {
+                        if (qv != null) {
+                            g.writeNumberField(qn[k], qv[k]);
                         } else {
-                            g.writeNullField(q);
+                            g.writeNullField(qn[k]);
                         }
                     }
                     g.writeEndObject();
                     if (t.tracked()) {
-                        xy[0] = t.x();
-                        xy[1] = t.y();
+                        xy[0] = t.pose().position().x();
+                        xy[1] = t.pose().position().y();
                         toWgs.transformInPlace(xy);
                         g.writeObjectFieldStart("geometry");
                         g.writeStringField("type", "Point");
                         g.writeArrayFieldStart("coordinates");
                         g.writeNumber(xy[0]);
                         g.writeNumber(xy[1]);
-                        g.writeNumber(t.z());
+                        g.writeNumber(t.pose().position().z());
                         g.writeEndArray();
                         g.writeEndObject();
                     } else {
@@ -199,7 +217,7 @@ public final class TrackLayers {
     }
 
     /** OGC GeoPackage: table {@code track}, POINT Z in the site CRS. Written atomically. */
-    public static void writeGeoPackage(List<TrackPoint> track, Crs site, Path file) throws IOException {
+    public static void writeGeoPackage(List<TrackedPose> track, Crs site, Path file) throws IOException {
         int epsg = site.epsgCode();
         if (epsg <= 0) {
             throw new IllegalArgumentException("a GeoPackage track needs an EPSG site CRS, got " + site);
@@ -232,7 +250,7 @@ public final class TrackLayers {
                 gp.beginTransaction();
                 boolean ok = false;
                 try {
-                    for (TrackPoint t : track) {
+                    for (TrackedPose t : track) {
                         FeatureRow row = dao.newRow();
                         row.setValue("frame", t.frame());
                         row.setValue("time_ms", t.timeMs());
@@ -241,12 +259,12 @@ public final class TrackLayers {
                         if (t.tracked()) {
                             double h = t.headingDeg();
                             row.setValue("heading_deg", Double.isNaN(h) ? null : h);
-                            row.setValue("qw", t.qw());
-                            row.setValue("qx", t.qx());
-                            row.setValue("qy", t.qy());
-                            row.setValue("qz", t.qz());
+                            row.setValue("qw", t.pose().rotation().w());
+                            row.setValue("qx", t.pose().rotation().x());
+                            row.setValue("qy", t.pose().rotation().y());
+                            row.setValue("qz", t.pose().rotation().z());
                             row.setGeometry(GeoPackageGeometryData.create(srs.getSrsId(),
-                                    new mil.nga.sf.Point(t.x(), t.y(), t.z())));
+                                    new mil.nga.sf.Point(t.pose().position().x(), t.pose().position().y(), t.pose().position().z())));
                         }
                         dao.insert(row);
                     }
@@ -262,23 +280,23 @@ public final class TrackLayers {
         });
     }
 
-    private static BoundingBox bounds(List<TrackPoint> track) {
+    private static BoundingBox bounds(List<TrackedPose> track) {
         double minX = Double.POSITIVE_INFINITY;
         double minY = Double.POSITIVE_INFINITY;
         double maxX = Double.NEGATIVE_INFINITY;
         double maxY = Double.NEGATIVE_INFINITY;
-        for (TrackPoint t : track) {
+        for (TrackedPose t : track) {
             if (t.tracked()) {
-                minX = Math.min(minX, t.x());
-                minY = Math.min(minY, t.y());
-                maxX = Math.max(maxX, t.x());
-                maxY = Math.max(maxY, t.y());
+                minX = Math.min(minX, t.pose().position().x());
+                minY = Math.min(minY, t.pose().position().y());
+                maxX = Math.max(maxX, t.pose().position().x());
+                maxY = Math.max(maxY, t.pose().position().y());
             }
         }
         return minX > maxX ? new BoundingBox(0, 0, 0, 0) : new BoundingBox(minX, minY, maxX, maxY);
     }
 
-    private static String markersText(TrackPoint t) {
+    private static String markersText(TrackedPose t) {
         StringBuilder sb = new StringBuilder();
         for (Integer m : t.markers()) {
             if (sb.length() > 0) {
@@ -290,13 +308,13 @@ public final class TrackLayers {
     }
 
     /** The trail of a track for the map: one polyline (x, y pairs) per run of tracked frames. */
-    public static List<double[]> trail(List<TrackPoint> track) {
+    public static List<double[]> trail(List<TrackedPose> track) {
         List<double[]> out = new ArrayList<>();
         List<Double> run = new ArrayList<>();
-        for (TrackPoint t : track) {
+        for (TrackedPose t : track) {
             if (t.tracked()) {
-                run.add(t.x());
-                run.add(t.y());
+                run.add(t.pose().position().x());
+                run.add(t.pose().position().y());
             } else if (!run.isEmpty()) {
                 out.add(run.stream().mapToDouble(Double::doubleValue).toArray());
                 run.clear();

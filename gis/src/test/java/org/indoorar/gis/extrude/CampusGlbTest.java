@@ -3,10 +3,10 @@ package org.indoorar.gis.extrude;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
+import org.indoorar.common.testing.RealData;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.indoorar.gis.RealData;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.layer.GeoJsonLayers;
 import org.indoorar.gis.layer.LayerIssue;

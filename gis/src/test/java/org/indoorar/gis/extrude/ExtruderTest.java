@@ -3,10 +3,10 @@ package org.indoorar.gis.extrude;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
+import org.indoorar.common.testing.RealData;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
-import org.indoorar.gis.RealData;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.layer.GeoJsonLayers;
 import org.indoorar.gis.layer.LayerIssue;
@@ -140,7 +140,7 @@ class ExtruderTest {
         Building b = building("POLYGON ((298660.3645 5039640.4289, 298700.1234 5039640.4289, 298700.1234 5039700.9876,"
                 + " 298660.3645 5039640.4289))", 30, 10);
         WorldMesh roof = Extruder.extrude(b).roof();
-        float[] f = roof.siteLocalPositions(298600, 5039600, 30);
+        float[] f = roof.siteLocalPositions(new org.indoorar.common.geom.SiteFrame(298600, 5039600, 30));
         for (int v = 0; v < roof.vertexCount(); v++) {
             assertThat(298600 + (double) f[v * 3]).isCloseTo(roof.positions()[v * 3], within(0.001));
             assertThat(30 + (double) f[v * 3 + 1]).isCloseTo(roof.positions()[v * 3 + 2], within(0.001));

@@ -2,11 +2,11 @@ package org.indoorar.gis.layer;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import org.indoorar.common.testing.RealData;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
-import org.indoorar.gis.RealData;
 import org.indoorar.gis.crs.Crs;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;

@@ -8,7 +8,12 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.indoorar.gis.GisDataException;
+import org.indoorar.common.error.InputException;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
+import org.indoorar.common.pose.PoseCsv;
+import org.indoorar.common.pose.TrackedPose;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.layer.FeatureLayer;
 import org.indoorar.gis.layer.Layers;
@@ -23,11 +28,11 @@ class TrackLayersTest {
     Path dir;
 
     /** A walk east along a corridor near the Hall Building, turning, with two lost frames. */
-    static List<TrackPoint> walk() {
-        List<TrackPoint> t = new ArrayList<>();
+    static List<TrackedPose> walk() {
+        List<TrackedPose> t = new ArrayList<>();
         for (int i = 0; i < 40; i++) {
             if (i == 12 || i == 13) {
-                t.add(TrackPoint.lost(i, i * 33L));
+                t.add(TrackedPose.untracked(i, i * 33L));
                 continue;
             }
             double yaw = Math.toRadians(i * 4.0); // heading grows by 4 degrees a frame
@@ -38,8 +43,9 @@ class TrackLayersTest {
                     {-Math.sin(yaw), 0, Math.cos(yaw)},
                     {0, -1, 0}};
             double[] q = quat(r);
-            t.add(new TrackPoint(i, i * 33L, true, 298_520.125 + i * 0.5, 5_039_480.5 + i * 0.25, 31.4 + i * 0.01,
-                    q[0], q[1], q[2], q[3], i % 2 == 0 ? List.of(3, 7) : List.of(11)));
+            Vec3 centre = new Vec3(298_520.125 + i * 0.5, 5_039_480.5 + i * 0.25, 31.4 + i * 0.01);
+            t.add(new TrackedPose(i, i * 33L, true, new Pose(centre, new Quat(q[0], q[1], q[2], q[3])),
+                    i % 2 == 0 ? List.of(3, 7) : List.of(11)));
         }
         return t;
     }
@@ -80,7 +86,7 @@ class TrackLayersTest {
 
     @Test
     void headingIsTheOpticalAxisClockwiseFromNorth() {
-        List<TrackPoint> w = walk();
+        List<TrackedPose> w = walk();
         assertThat(w.get(0).headingDeg()).isCloseTo(0.0, within(1e-9));
         assertThat(w.get(10).headingDeg()).isCloseTo(40.0, within(1e-9));
         assertThat(w.get(12).headingDeg()).isNaN();
@@ -90,23 +96,23 @@ class TrackLayersTest {
     @ValueSource(strings = {"track.gpkg", "track.geojson"})
     void roundTrips(String name) throws Exception {
         Path f = dir.resolve(name);
-        List<TrackPoint> w = walk();
+        List<TrackedPose> w = walk();
         TrackLayers.write(w, Crs.MTM8, f);
-        List<TrackPoint> back = TrackLayers.read(f, Crs.MTM8);
+        List<TrackedPose> back = TrackLayers.read(f, Crs.MTM8);
         assertThat(back).hasSameSizeAs(w);
         for (int i = 0; i < w.size(); i++) {
-            TrackPoint a = w.get(i);
-            TrackPoint b = back.get(i);
+            TrackedPose a = w.get(i);
+            TrackedPose b = back.get(i);
             assertThat(b.frame()).isEqualTo(a.frame());
             assertThat(b.timeMs()).isEqualTo(a.timeMs());
             assertThat(b.tracked()).isEqualTo(a.tracked());
             if (a.tracked()) {
                 // GeoJSON goes through WGS 84 and back: a tenth of a millimetre at most.
-                assertThat(b.x()).isCloseTo(a.x(), within(1e-4));
-                assertThat(b.y()).isCloseTo(a.y(), within(1e-4));
-                assertThat(b.z()).isEqualTo(a.z());
-                assertThat(b.qw()).isEqualTo(a.qw());
-                assertThat(b.qz()).isEqualTo(a.qz());
+                assertThat(b.pose().position().x()).isCloseTo(a.pose().position().x(), within(1e-4));
+                assertThat(b.pose().position().y()).isCloseTo(a.pose().position().y(), within(1e-4));
+                assertThat(b.pose().position().z()).isEqualTo(a.pose().position().z());
+                assertThat(b.pose().rotation().w()).isEqualTo(a.pose().rotation().w());
+                assertThat(b.pose().rotation().z()).isEqualTo(a.pose().rotation().z());
                 assertThat(b.markers()).isEqualTo(a.markers());
                 assertThat(b.headingDeg()).isCloseTo(a.headingDeg(), within(1e-9));
             }
@@ -126,17 +132,18 @@ class TrackLayersTest {
                 + "0,0,1,298520.1,5039480.5,31.4,1,0,0,0,3;7\n"
                 + "1,33,0,,,,,,,,\n"
                 + "2,66,1,298521.1,5039481.5,31.4,0.7071067811865476,0,0,0.7071067811865476,11\n");
-        List<TrackPoint> t = PoseCsv.read(csv);
+        List<TrackedPose> t = TrackLayers.read(csv, Crs.MTM8);
         assertThat(t).hasSize(3);
         assertThat(t.get(0).markers()).containsExactly(3, 7);
         assertThat(t.get(1).tracked()).isFalse();
-        assertThat(t.get(2).x()).isEqualTo(298521.1);
+        assertThat(t.get(2).pose().position().x()).isEqualTo(298521.1);
 
+        // the one pose CSV codec checks the rows, with file, line and column
         Files.writeString(csv, PoseCsv.HEADER + "\n0,0,1,298520.1,north,31.4,1,0,0,0,3\n");
-        assertThatThrownBy(() -> PoseCsv.read(csv)).isInstanceOf(GisDataException.class)
-                .hasMessage("poses.csv:2:16: field 'y' is not a number: 'north'");
+        assertThatThrownBy(() -> TrackLayers.read(csv, Crs.MTM8)).isInstanceOf(InputException.class)
+                .hasMessage(csv + ":2:16: y is not a number: \"north\"");
         Files.writeString(csv, "frame,time,x\n");
-        assertThatThrownBy(() -> PoseCsv.read(csv)).hasMessageStartingWith("poses.csv:1:1: expected the header");
+        assertThatThrownBy(() -> TrackLayers.read(csv, Crs.MTM8)).hasMessageStartingWith(csv + ":1:1: the header must be");
     }
 
     @Test

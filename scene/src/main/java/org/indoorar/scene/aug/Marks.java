@@ -12,15 +12,15 @@ import com.jme3.scene.shape.Box;
 import com.jme3.scene.shape.Cylinder;
 import com.jme3.scene.shape.Sphere;
 import java.util.List;
-import org.indoorar.config.geom.Vec3;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.common.geom.Vec3;
+import org.indoorar.scene.graph.JmeSiteFrame;
 import org.indoorar.scene.pick.PickResult;
 
 /**
  * Defect marks and paths created at picked points: a sphere, a cylinder or a cube standing on the
  * picked surface (along its normal), a 3D line between two picked points, and a path as a thick
  * coloured line. Points come as world coordinates (double) and are placed through the
- * {@link SiteFrame}; sizes are metres.
+ * {@link JmeSiteFrame}; sizes are metres.
  */
 public final class Marks {
 
@@ -28,9 +28,9 @@ public final class Marks {
     public static final String KIND = "indoorar:mark";
 
     private final AssetManager assets;
-    private final SiteFrame site;
+    private final JmeSiteFrame site;
 
-    public Marks(AssetManager assets, SiteFrame site) {
+    public Marks(AssetManager assets, JmeSiteFrame site) {
         this.assets = assets;
         this.site = site;
     }
@@ -81,7 +81,7 @@ public final class Marks {
 
     /** Puts a shape centred on its local z axis (height {@code h}) on the picked surface. */
     private Spatial standOn(Geometry g, PickResult at, float h, String kind) {
-        Vector3f n = SiteFrame.worldDirectionToJme(at.normal()).normalizeLocal();
+        Vector3f n = JmeSiteFrame.worldDirectionToJme(at.normal()).normalizeLocal();
         Quaternion rot = new Quaternion();
         Vector3f up = Math.abs(n.y) > 0.99f ? Vector3f.UNIT_X : Vector3f.UNIT_Y;
         rot.lookAt(n, up); // local +z along the normal

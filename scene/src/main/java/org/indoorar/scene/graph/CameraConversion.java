@@ -4,9 +4,9 @@ import com.jme3.math.Quaternion;
 import com.jme3.math.Vector2f;
 import com.jme3.math.Vector3f;
 import com.jme3.renderer.Camera;
-import org.indoorar.config.geom.Pose;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
 import org.joml.Matrix3d;
 import org.joml.Quaterniond;
 
@@ -18,7 +18,7 @@ import org.joml.Quaterniond;
  * A pose (as in the pose CSV) is the camera centre in the world (E, N, H metres, double) and the
  * quaternion that rotates camera-frame vectors into world vectors. A jME camera looks along its
  * local +z with +x to its left and +y up: so jME left = -x_cv, up = -y_cv, direction = +z_cv,
- * each then taken from world axes to jME axes by {@link SiteFrame}.
+ * each then taken from world axes to jME axes by {@link JmeSiteFrame}.
  *
  * <p>Pixels: OpenCV puts pixel centres at integer (u, v) with v growing downward, so the image
  * covers u in [-0.5, w - 0.5]. jME screen coordinates have their origin at the bottom-left corner
@@ -41,18 +41,18 @@ public final class CameraConversion {
      * @param centreWorld     the camera centre in the world, (E, N, H) metres
      * @param worldFromCamera the rotation taking OpenCV camera vectors into world vectors
      */
-    public static void applyPose(Camera cam, SiteFrame site, Vec3 centreWorld, Quat worldFromCamera) {
+    public static void applyPose(Camera cam, JmeSiteFrame site, Vec3 centreWorld, Quat worldFromCamera) {
         Vec3 xCv = worldFromCamera.rotate(Vec3.UNIT_X);
         Vec3 yCv = worldFromCamera.rotate(Vec3.UNIT_Y);
         Vec3 zCv = worldFromCamera.rotate(Vec3.UNIT_Z);
-        Vector3f left = SiteFrame.worldDirectionToJme(xCv.times(-1)).normalizeLocal();
-        Vector3f up = SiteFrame.worldDirectionToJme(yCv.times(-1)).normalizeLocal();
-        Vector3f dir = SiteFrame.worldDirectionToJme(zCv).normalizeLocal();
+        Vector3f left = JmeSiteFrame.worldDirectionToJme(xCv.times(-1)).normalizeLocal();
+        Vector3f up = JmeSiteFrame.worldDirectionToJme(yCv.times(-1)).normalizeLocal();
+        Vector3f dir = JmeSiteFrame.worldDirectionToJme(zCv).normalizeLocal();
         cam.setFrame(site.worldToJme(centreWorld), left, up, dir);
     }
 
-    /** {@link #applyPose(Camera, SiteFrame, Vec3, Quat)} with a {@link Pose} (T_WC). */
-    public static void applyPose(Camera cam, SiteFrame site, Pose worldFromCamera) {
+    /** {@link #applyPose(Camera, JmeSiteFrame, Vec3, Quat)} with a {@link Pose} (T_WC). */
+    public static void applyPose(Camera cam, JmeSiteFrame site, Pose worldFromCamera) {
         applyPose(cam, site, worldFromCamera.position(), worldFromCamera.rotation());
     }
 
@@ -61,10 +61,10 @@ public final class CameraConversion {
      * inverse of {@link #applyPose}. The centre goes through float (the camera's site-local
      * location), so it is exact to float precision of site-local metres.
      */
-    public static Pose poseOf(Camera cam, SiteFrame site) {
-        Vec3 xCv = SiteFrame.jmeDirectionToWorld(cam.getLeft()).times(-1);
-        Vec3 yCv = SiteFrame.jmeDirectionToWorld(cam.getUp()).times(-1);
-        Vec3 zCv = SiteFrame.jmeDirectionToWorld(cam.getDirection());
+    public static Pose poseOf(Camera cam, JmeSiteFrame site) {
+        Vec3 xCv = JmeSiteFrame.jmeDirectionToWorld(cam.getLeft()).times(-1);
+        Vec3 yCv = JmeSiteFrame.jmeDirectionToWorld(cam.getUp()).times(-1);
+        Vec3 zCv = JmeSiteFrame.jmeDirectionToWorld(cam.getDirection());
         Matrix3d m = new Matrix3d(xCv.x(), xCv.y(), xCv.z(), yCv.x(), yCv.y(), yCv.z(), zCv.x(), zCv.y(), zCv.z());
         Quaterniond q = new Quaterniond().setFromUnnormalized(m);
         return new Pose(site.jmeToWorld(cam.getLocation()), Quat.of(q));
@@ -73,7 +73,7 @@ public final class CameraConversion {
     /** The jME rotation of a camera frame {left, up, direction} for an OpenCV rotation camera -> world. */
     public static Quaternion jmeRotation(Quat worldFromCamera) {
         Camera tmp = new Camera(1, 1);
-        applyPose(tmp, SiteFrame.identity(), Vec3.ZERO, worldFromCamera);
+        applyPose(tmp, JmeSiteFrame.identity(), Vec3.ZERO, worldFromCamera);
         return tmp.getRotation().clone();
     }
 

@@ -17,13 +17,13 @@ import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.gltf.Origin;
 import org.indoorar.scene.place.Placement;
 
 /**
  * The scene graph of the thesis (Figure 3.4): two separate root nodes, the virtual model and
- * the augmentation, both in jME coordinates of one {@link SiteFrame}. They are separate roots (not
+ * the augmentation, both in jME coordinates of one {@link JmeSiteFrame}. They are separate roots (not
  * children of one node) so a renderer can draw the augmentation in its own pass on top of the
  * model (AR mode) or depth-tested with it (VR mode), and hiding the model never hides the
  * augmentation.
@@ -38,7 +38,7 @@ import org.indoorar.scene.place.Placement;
  */
 public final class SceneGraph {
 
-    private final SiteFrame site;
+    private final JmeSiteFrame site;
     private final BranchStyler styler;
     private final Map<Branch, Node> roots = new EnumMap<>(Branch.class);
     private final Map<Branch, DisplayStyle> styles = new EnumMap<>(Branch.class);
@@ -50,7 +50,7 @@ public final class SceneGraph {
      * @param site   the site frame every branch renders in
      * @param assets asset manager (materials for display styles)
      */
-    public SceneGraph(SiteFrame site, AssetManager assets) {
+    public SceneGraph(JmeSiteFrame site, AssetManager assets) {
         this.site = Objects.requireNonNull(site, "site");
         this.styler = new BranchStyler(assets);
         roots.put(Branch.MODEL, new Node("virtual-model"));
@@ -68,7 +68,7 @@ public final class SceneGraph {
     }
 
     /** The site frame of the scene. */
-    public SiteFrame site() {
+    public JmeSiteFrame site() {
         return site;
     }
 

@@ -16,7 +16,7 @@ import com.jme3.renderer.Camera;
 import com.jme3.scene.Spatial;
 import java.util.Objects;
 import java.util.function.LongSupplier;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.scene.graph.JmeSiteFrame;
 
 /**
  * Automatic picking (the thesis's Figure 3.5): watches the camera and the user's input; after
@@ -34,7 +34,7 @@ public final class AutoPickState extends BaseAppState {
     private final Camera camera;
     private final Spatial scene;
     private final HitFinder finder;
-    private final SiteFrame site;
+    private final JmeSiteFrame site;
     private final LongSupplier clock;
     private final IdleDetector idle;
     private final AutoPickListener listener;
@@ -49,7 +49,7 @@ public final class AutoPickState extends BaseAppState {
      * @param idle     the idle rule (see {@link IdleDetector#thesisDefaults()})
      * @param listener receives the picks
      */
-    public AutoPickState(Camera camera, Spatial scene, SiteFrame site, LongSupplier clock, IdleDetector idle,
+    public AutoPickState(Camera camera, Spatial scene, JmeSiteFrame site, LongSupplier clock, IdleDetector idle,
                          AutoPickListener listener) {
         this(camera, scene, HitFinder.of(scene), site, clock, idle, listener);
     }
@@ -58,7 +58,7 @@ public final class AutoPickState extends BaseAppState {
      * As above, with a closest-hit search of its own (e.g. an accelerated one over a static model);
      * {@code scene} is the subtree whose geometric state is refreshed before a pick when it is a root.
      */
-    public AutoPickState(Camera camera, Spatial scene, HitFinder finder, SiteFrame site, LongSupplier clock,
+    public AutoPickState(Camera camera, Spatial scene, HitFinder finder, JmeSiteFrame site, LongSupplier clock,
                          IdleDetector idle, AutoPickListener listener) {
         this.camera = Objects.requireNonNull(camera, "camera");
         this.scene = Objects.requireNonNull(scene, "scene");

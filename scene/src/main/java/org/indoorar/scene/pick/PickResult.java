@@ -1,6 +1,6 @@
 package org.indoorar.scene.pick;
 
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 
 /**
  * The closest hit of a pick ray: the configurator's P1 and N.

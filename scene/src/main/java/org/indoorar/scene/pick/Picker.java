@@ -11,9 +11,9 @@ import com.jme3.scene.Geometry;
 import com.jme3.scene.Mesh;
 import com.jme3.scene.Spatial;
 import java.util.Optional;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.graph.ElementIds;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.scene.graph.JmeSiteFrame;
 
 /**
  * Manual picking. jME finds the closest triangle; the hit point is then recomputed in double
@@ -38,22 +38,22 @@ public final class Picker {
     }
 
     /** Picks the element at a screen point. */
-    public static Optional<PickResult> pick(Spatial scene, Camera cam, Vector2f screen, SiteFrame site) {
+    public static Optional<PickResult> pick(Spatial scene, Camera cam, Vector2f screen, JmeSiteFrame site) {
         return pick(scene, ray(cam, screen), site);
     }
 
     /** Picks the element at the centre of the camera's view. */
-    public static Optional<PickResult> pickCentre(Spatial scene, Camera cam, SiteFrame site) {
+    public static Optional<PickResult> pickCentre(Spatial scene, Camera cam, JmeSiteFrame site) {
         return pick(scene, cam, new Vector2f(cam.getWidth() / 2f, cam.getHeight() / 2f), site);
     }
 
     /** Picks the closest triangle hit by a ray given in jME coordinates of {@code site}. */
-    public static Optional<PickResult> pick(Spatial scene, Ray ray, SiteFrame site) {
+    public static Optional<PickResult> pick(Spatial scene, Ray ray, JmeSiteFrame site) {
         return pick(HitFinder.of(scene), ray, site);
     }
 
     /** Picks with any closest-hit search (e.g. an accelerated one over a static model). */
-    public static Optional<PickResult> pick(HitFinder finder, Ray ray, SiteFrame site) {
+    public static Optional<PickResult> pick(HitFinder finder, Ray ray, JmeSiteFrame site) {
         CollisionResult best = finder.closest(ray);
         return best == null ? Optional.empty() : Optional.of(result(best, ray, site));
     }
@@ -84,7 +84,7 @@ public final class Picker {
      * @param ray  the ray, jME coordinates of {@code site}
      * @param site the site frame of the scene
      */
-    public static PickResult result(CollisionResult hit, Ray ray, SiteFrame site) {
+    public static PickResult result(CollisionResult hit, Ray ray, JmeSiteFrame site) {
         CollisionResult best = hit;
         Geometry g = best.getGeometry();
         Triangle tri = new Triangle();
@@ -113,7 +113,7 @@ public final class Picker {
             n = new double[] {-d[0], -d[1], -d[2]};
         }
         Vec3 world = site.jmeToWorld(p[0], p[1], p[2]);
-        Vec3 normal = SiteFrame.jmeToSite(n[0], n[1], n[2]).normalized();
+        Vec3 normal = JmeSiteFrame.jmeToSite(n[0], n[1], n[2]).normalized();
         return new PickResult(ElementIds.of(g), g.getName(), world, normal, t, best.getTriangleIndex());
     }
 

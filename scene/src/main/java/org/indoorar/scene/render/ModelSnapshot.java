@@ -11,7 +11,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.gltf.GlbFile;
 import org.indoorar.scene.graph.Branch;
 import org.indoorar.scene.aug.BuildingNames;
@@ -20,7 +20,7 @@ import org.indoorar.scene.graph.GlbLoader;
 import org.indoorar.scene.graph.LoadedModel;
 import org.indoorar.scene.graph.ModelViewpoint;
 import org.indoorar.scene.graph.SceneGraph;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.scene.graph.JmeSiteFrame;
 
 /**
  * Renders a .glb offscreen from a viewpoint to an image: to look at converted models and GIS
@@ -39,7 +39,7 @@ public final class ModelSnapshot {
      */
     public static BufferedImage render(Path glb, SnapshotRequest req) throws IOException, GlUnavailableException {
         GlbFile summary = GlbFile.read(glb);
-        SiteFrame site = SiteFrame.of(summary.origin());
+        JmeSiteFrame site = JmeSiteFrame.of(summary.origin());
         try (OffscreenRenderer r = OffscreenRenderer.start(req.width(), req.height(), 0)) {
             IOException[] failure = {null};
             r.run(() -> {
@@ -91,7 +91,7 @@ public final class ModelSnapshot {
         cam.setRotation(v.rotation());
     }
 
-    private static void aim(Camera cam, SceneGraph scene, SiteFrame site, SnapshotRequest req) {
+    private static void aim(Camera cam, SceneGraph scene, JmeSiteFrame site, SnapshotRequest req) {
         BoundingVolume bv = scene.model().getWorldBound();
         Vector3f centre = bv != null ? bv.getCenter().clone() : new Vector3f();
         float radius = 1;
@@ -125,7 +125,7 @@ public final class ModelSnapshot {
         }
         double[] a = g.min();
         double[] b = g.max();
-        return SiteFrame.of(g.origin()).jmeToWorld((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2);
+        return JmeSiteFrame.of(g.origin()).jmeToWorld((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2);
     }
 
     /** Writes a PNG through a temporary file in the same folder, so a failure never leaves half a file. */

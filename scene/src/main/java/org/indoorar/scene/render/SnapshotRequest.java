@@ -1,7 +1,7 @@
 package org.indoorar.scene.render;
 
 import java.util.Objects;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.graph.DisplayStyle;
 
 /**

@@ -14,15 +14,15 @@ import com.jme3.scene.Mesh;
 import com.jme3.scene.Node;
 import com.jme3.scene.Spatial;
 import java.util.List;
-import org.indoorar.config.geom.Vec3;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.common.geom.Vec3;
+import org.indoorar.scene.graph.JmeSiteFrame;
 import org.indoorar.scene.pick.PickResult;
 import org.junit.jupiter.api.Test;
 
 class AugmentationTest {
 
     private final DesktopAssetManager assets = new DesktopAssetManager(true);
-    private final SiteFrame site = new SiteFrame(300_000, 5_000_000, 20);
+    private final JmeSiteFrame site = new JmeSiteFrame(300_000, 5_000_000, 20);
 
     private static Camera camera(Vector3f at, Vector3f lookAt) {
         Camera cam = new Camera(800, 600);

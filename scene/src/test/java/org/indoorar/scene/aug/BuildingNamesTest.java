@@ -11,7 +11,7 @@ import com.jme3.scene.Spatial;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.gltf.GltfBuilder;
 import org.indoorar.gltf.Material;
 import org.indoorar.gltf.Mesh;
@@ -20,7 +20,7 @@ import org.indoorar.gltf.Primitive;
 import org.indoorar.scene.graph.ElementIds;
 import org.indoorar.scene.graph.GlbLoader;
 import org.indoorar.scene.graph.SceneGraph;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.scene.graph.JmeSiteFrame;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -52,7 +52,7 @@ class BuildingNamesTest {
         Path f = dir.resolve("campus.glb");
         b.write(f);
 
-        SiteFrame site = new SiteFrame(297_000, 5_040_000, 0);
+        JmeSiteFrame site = new JmeSiteFrame(297_000, 5_040_000, 0);
         SceneGraph scene = new SceneGraph(site, assets);
         scene.load(new GlbLoader(assets), f);
         Camera cam = new Camera(800, 600);
@@ -89,7 +89,7 @@ class BuildingNamesTest {
 
     @Test
     void refreshPicksUpModelsAddedLater() throws IOException {
-        SceneGraph scene = new SceneGraph(new SiteFrame(0, 0, 0), assets);
+        SceneGraph scene = new SceneGraph(new JmeSiteFrame(0, 0, 0), assets);
         BuildingNames names = new BuildingNames(scene, assets, new Camera(640, 480), 3f, 25f);
         names.setShown(true);
         assertThat(names.node().getQuantity()).isZero();
@@ -139,7 +139,7 @@ class BuildingNamesTest {
                 java.util.Map.of("name", "GM - Guy Metro Building")));
         Path f = dir.resolve("two.glb");
         b.write(f);
-        SceneGraph scene = new SceneGraph(new SiteFrame(0, 0, 0), assets);
+        SceneGraph scene = new SceneGraph(new JmeSiteFrame(0, 0, 0), assets);
         scene.load(new GlbLoader(assets), f);
         Camera cam = new Camera(800, 600);
         cam.setFrustumPerspective(50, 800 / 600f, 1, 5000);

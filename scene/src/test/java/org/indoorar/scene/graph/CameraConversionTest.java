@@ -8,15 +8,15 @@ import com.jme3.math.Vector2f;
 import com.jme3.math.Vector3f;
 import com.jme3.renderer.Camera;
 import java.util.Random;
-import org.indoorar.config.geom.Pose;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
 import org.joml.Quaterniond;
 import org.junit.jupiter.api.Test;
 
 class CameraConversionTest {
 
-    private static final SiteFrame SITE = new SiteFrame(297_000, 5_039_500, 30);
+    private static final JmeSiteFrame SITE = new JmeSiteFrame(297_000, 5_039_500, 30);
 
     /** OpenCV pinhole projection, written out independently of the class under test. */
     private static double[] project(Vec3 world, Vec3 centre, Quat worldFromCam, double fx, double fy, double cx,

@@ -4,6 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
+import org.indoorar.common.testing.RealData;
 import com.jme3.asset.DesktopAssetManager;
 import com.jme3.bounding.BoundingBox;
 import com.jme3.light.Light;
@@ -21,7 +22,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.gltf.AlphaMode;
 import org.indoorar.gltf.GltfBuilder;
 import org.indoorar.gltf.Light.Type;
@@ -141,9 +142,7 @@ class GlbSceneReaderTest {
 
     @Test
     void agreesWithJmesLoaderOnTheXj3dSuite() throws Exception {
-        Path suite = Path.of(System.getProperty("indoorar.sharedDir", "../../shared"), "realdata",
-                "vrml97_xj3d_parsetest");
-        org.junit.jupiter.api.Assumptions.assumeTrue(Files.isDirectory(suite), "xj3d suite absent: " + suite);
+        Path suite = RealData.path(RealData.XJ3D);
         int compared = 0;
         List<String> jmeFailed = new ArrayList<>();
         List<Path> files;
@@ -243,7 +242,7 @@ class GlbSceneReaderTest {
         b.addNode(Node.group("Lamp-1", List.of()).withTranslation(2, 3, -4).withLight(lamp));
         Path f = dir.resolve("lamp.glb");
         b.write(f);
-        SiteFrame site = new SiteFrame(300_000, 5_000_000, 0);
+        JmeSiteFrame site = new JmeSiteFrame(300_000, 5_000_000, 0);
         SceneGraph sg = new SceneGraph(site, assets);
         sg.load(new GlbLoader(assets), f);
         sg.update(0);

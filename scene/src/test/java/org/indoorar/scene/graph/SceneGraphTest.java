@@ -15,7 +15,7 @@ import com.jme3.scene.Spatial;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.place.Placement;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -41,7 +41,7 @@ class SceneGraphTest {
 
     @Test
     void loadsGlbWithElementIdsPlacedInTheSiteFrame() throws IOException {
-        SceneGraph sg = new SceneGraph(new SiteFrame(300_000, 5_000_000, 0), assets);
+        SceneGraph sg = new SceneGraph(new JmeSiteFrame(300_000, 5_000_000, 0), assets);
         LoadedModel m = sg.load(new GlbLoader(assets), TestModels.room(dir, false));
         assertThat(m.elementIds()).containsExactlyInAnyOrder("Room-1", "W-1", "F-1");
         assertThat(m.triangles()).isEqualTo(4);
@@ -70,7 +70,7 @@ class SceneGraphTest {
         b.write(file);
         // model x axis turned 90 deg counter-clockwise (toward north), scale 2, at (300100, 5000200, 10)
         new Placement(Math.PI / 2, 2, 300_100, 5_000_200, 10, false).save(file);
-        SceneGraph sg = new SceneGraph(new SiteFrame(300_000, 5_000_000, 0), assets);
+        SceneGraph sg = new SceneGraph(new JmeSiteFrame(300_000, 5_000_000, 0), assets);
         sg.load(new GlbLoader(assets), file);
         sg.update(0);
         Geometry slab = geometryOf(sg.model(), "Slab");
@@ -85,7 +85,7 @@ class SceneGraphTest {
 
     @Test
     void displayStylesChangeMaterialsAndComeBack() throws IOException {
-        SceneGraph sg = new SceneGraph(SiteFrame.of(TestModels.ROOM_ORIGIN), assets);
+        SceneGraph sg = new SceneGraph(JmeSiteFrame.of(TestModels.ROOM_ORIGIN), assets);
         sg.load(new GlbLoader(assets), TestModels.room(dir, false));
         Geometry wall = geometryOf(sg.model(), "W-1");
         Mesh authoredMesh = wall.getMesh();
@@ -124,7 +124,7 @@ class SceneGraphTest {
 
     @Test
     void lightsSwitchOffAndOn() {
-        SceneGraph sg = new SceneGraph(SiteFrame.identity(), assets);
+        SceneGraph sg = new SceneGraph(JmeSiteFrame.identity(), assets);
         int n = sg.model().getLocalLightList().size();
         assertThat(n).isEqualTo(3);
         sg.setLightsOn(false);

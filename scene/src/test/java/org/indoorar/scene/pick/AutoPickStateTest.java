@@ -12,10 +12,10 @@ import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.graph.GlbLoader;
 import org.indoorar.scene.graph.SceneGraph;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.scene.graph.JmeSiteFrame;
 import org.indoorar.scene.graph.TestModels;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -34,7 +34,7 @@ class AutoPickStateTest {
     @Test
     void picksOnceAfterTwoIdleSecondsAndResetsOnMovementAndInput() throws IOException {
         DesktopAssetManager assets = new DesktopAssetManager(true);
-        SceneGraph sg = new SceneGraph(SiteFrame.of(TestModels.ROOM_ORIGIN), assets);
+        SceneGraph sg = new SceneGraph(JmeSiteFrame.of(TestModels.ROOM_ORIGIN), assets);
         sg.load(new GlbLoader(assets), TestModels.room(dir, false));
         sg.update(0);
         Camera cam = new Camera(800, 600);

@@ -10,12 +10,12 @@ import com.jme3.renderer.Camera;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.Optional;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.graph.CameraConversion;
 import org.indoorar.scene.graph.GlbLoader;
 import org.indoorar.scene.graph.SceneGraph;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.scene.graph.JmeSiteFrame;
 import org.indoorar.scene.graph.TestModels;
 import org.joml.Quaterniond;
 import org.junit.jupiter.api.Test;
@@ -29,7 +29,7 @@ class PickerTest {
     private SceneGraph room() throws IOException {
         DesktopAssetManager assets = new DesktopAssetManager(true);
         // The scene's site origin differs from the model's: the model is placed by double offsets.
-        SceneGraph sg = new SceneGraph(new SiteFrame(300_000, 5_000_000, 0), assets);
+        SceneGraph sg = new SceneGraph(new JmeSiteFrame(300_000, 5_000_000, 0), assets);
         sg.load(new GlbLoader(assets), TestModels.room(dir, false));
         sg.update(0);
         return sg;

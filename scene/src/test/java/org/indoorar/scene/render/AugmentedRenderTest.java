@@ -14,7 +14,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.aug.ArrowControl;
 import org.indoorar.scene.aug.Captions;
 import org.indoorar.scene.aug.Marks;

@@ -9,12 +9,12 @@ import com.jme3.math.ColorRGBA;
 import com.jme3.scene.Geometry;
 import com.jme3.scene.shape.Sphere;
 import java.awt.image.BufferedImage;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.aug.Shapes3D;
 import org.indoorar.scene.graph.CameraConversion;
 import org.indoorar.scene.graph.SceneGraph;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.scene.graph.JmeSiteFrame;
 import org.joml.Quaterniond;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
@@ -45,7 +45,7 @@ class CameraRegistrationRenderTest {
 
     @Test
     void renderedPointLandsOnTheOpenCvProjection() {
-        SiteFrame site = new SiteFrame(300_000, 5_000_000, 20);
+        JmeSiteFrame site = new JmeSiteFrame(300_000, 5_000_000, 20);
         double fx = 140;
         double fy = 142;
         double cx = 86.3;

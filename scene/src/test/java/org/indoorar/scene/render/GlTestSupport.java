@@ -39,7 +39,7 @@ public final class GlTestSupport {
     public static org.indoorar.scene.graph.SceneGraph roomScene(OffscreenRenderer r, Path dir, boolean textured) {
         try {
             org.indoorar.scene.graph.SceneGraph scene = new org.indoorar.scene.graph.SceneGraph(
-                    org.indoorar.scene.graph.SiteFrame.of(TestModels.ROOM_ORIGIN), r.app().getAssetManager());
+                    org.indoorar.scene.graph.JmeSiteFrame.of(TestModels.ROOM_ORIGIN), r.app().getAssetManager());
             scene.load(new org.indoorar.scene.graph.GlbLoader(r.app().getAssetManager()), TestModels.room(dir, textured));
             return scene;
         } catch (IOException e) {
@@ -108,7 +108,7 @@ public final class GlTestSupport {
     public static void lookEastAtTheRoom(OffscreenRenderer r, org.indoorar.scene.graph.SceneGraph scene) {
         com.jme3.renderer.Camera cam = r.app().getCamera();
         cam.setFrustumPerspective(60, r.width() / (float) r.height(), 0.05f, 100);
-        cam.setLocation(scene.site().worldToJme(new org.indoorar.config.geom.Vec3(300_008, 5_000_020, 21.5)));
+        cam.setLocation(scene.site().worldToJme(new org.indoorar.common.geom.Vec3(300_008, 5_000_020, 21.5)));
         cam.lookAtDirection(new com.jme3.math.Vector3f(1, 0, 0), com.jme3.math.Vector3f.UNIT_Y);
     }
 }

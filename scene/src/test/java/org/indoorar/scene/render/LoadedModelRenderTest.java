@@ -27,7 +27,7 @@ import org.indoorar.scene.graph.Branch;
 import org.indoorar.scene.graph.DisplayStyle;
 import org.indoorar.scene.graph.GlbLoader;
 import org.indoorar.scene.graph.SceneGraph;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.scene.graph.JmeSiteFrame;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -87,7 +87,7 @@ class LoadedModelRenderTest {
         r.run(() -> {
             try {
                 // the site frame at the model's own origin: glTF and jME axes agree at it
-                SceneGraph scene = new SceneGraph(SiteFrame.of(org.indoorar.gltf.GlbFile.read(glb).origin()),
+                SceneGraph scene = new SceneGraph(JmeSiteFrame.of(org.indoorar.gltf.GlbFile.read(glb).origin()),
                         r.app().getAssetManager());
                 scene.load(new GlbLoader(r.app().getAssetManager()), glb);
                 scene.setStyle(Branch.MODEL, style);

@@ -9,7 +9,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.graph.DisplayStyle;
 import org.indoorar.scene.graph.TestModels;
 import org.junit.jupiter.api.Assumptions;

@@ -11,7 +11,7 @@ import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.graph.Branch;
 import org.indoorar.scene.graph.DisplayMode;
 import org.indoorar.scene.graph.DisplayStyle;

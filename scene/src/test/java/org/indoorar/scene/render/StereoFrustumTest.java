@@ -8,7 +8,7 @@ import com.jme3.asset.DesktopAssetManager;
 import com.jme3.renderer.Camera;
 import org.indoorar.scene.graph.CameraConversion;
 import org.indoorar.scene.graph.SceneGraph;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.scene.graph.JmeSiteFrame;
 import org.indoorar.scene.render.StereoState.Framing;
 import org.junit.jupiter.api.Test;
 
@@ -91,7 +91,7 @@ class StereoFrustumTest {
 
     @Test
     void theRuleIsChosenAndSwitchable() {
-        SceneGraph scene = new SceneGraph(SiteFrame.identity(), new DesktopAssetManager(true));
+        SceneGraph scene = new SceneGraph(JmeSiteFrame.identity(), new DesktopAssetManager(true));
         StereoState following = new StereoState(scene, 0.064f, true);
         assertThat(following.followsMainCamera()).isTrue();
         assertThat(following.framing()).isEqualTo(Framing.FIT);

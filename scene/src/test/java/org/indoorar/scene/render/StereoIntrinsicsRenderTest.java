@@ -10,14 +10,14 @@ import com.jme3.scene.Geometry;
 import com.jme3.scene.shape.Sphere;
 import java.awt.image.BufferedImage;
 import java.util.Locale;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.aug.Shapes3D;
 import org.indoorar.scene.aug.VideoBackgroundState;
 import org.indoorar.scene.aug.VideoFrame;
 import org.indoorar.scene.graph.CameraConversion;
 import org.indoorar.scene.graph.SceneGraph;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.scene.graph.JmeSiteFrame;
 import org.indoorar.scene.render.StereoState.Framing;
 import org.joml.Quaterniond;
 import org.joml.Vector3d;
@@ -46,7 +46,7 @@ class StereoIntrinsicsRenderTest {
     private static final double CX = 0.6 * W;
     private static final double CY = 0.35 * H;
     private static final float RADIUS = 0.08f;
-    private static final SiteFrame SITE = new SiteFrame(300_000, 5_000_000, 20);
+    private static final JmeSiteFrame SITE = new JmeSiteFrame(300_000, 5_000_000, 20);
     private static final Vec3 CENTRE = new Vec3(300_012.345, 5_000_021.678, 21.5);
     private static final Quat ROT = Quat.of(new Quaterniond().rotateXYZ(-1.4, 0.5, 0.15));
     /** The balls in the video camera's frame (x right, y down, z ahead), metres. */

@@ -13,7 +13,7 @@ import com.jme3.scene.shape.Sphere;
 import java.awt.image.BufferedImage;
 import org.indoorar.scene.aug.Shapes3D;
 import org.indoorar.scene.graph.SceneGraph;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.scene.graph.JmeSiteFrame;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -59,7 +59,7 @@ class StereoRenderTest {
         StereoState[] stereo = new StereoState[1];
         float depth = 4f;
         r.run(() -> {
-            SceneGraph scene = new SceneGraph(SiteFrame.identity(), r.app().getAssetManager());
+            SceneGraph scene = new SceneGraph(JmeSiteFrame.identity(), r.app().getAssetManager());
             Geometry ball = Shapes3D.geometry("ball", new Sphere(16, 24, 0.15f),
                     Shapes3D.flat(r.app().getAssetManager(), ColorRGBA.Magenta));
             ball.setLocalTranslation(0, 1.6f, -depth);

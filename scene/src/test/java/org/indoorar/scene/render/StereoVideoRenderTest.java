@@ -17,7 +17,7 @@ import org.indoorar.scene.aug.VideoFrame;
 import org.indoorar.scene.graph.Branch;
 import org.indoorar.scene.graph.DisplayStyle;
 import org.indoorar.scene.graph.SceneGraph;
-import org.indoorar.scene.graph.SiteFrame;
+import org.indoorar.scene.graph.JmeSiteFrame;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.MethodOrderer;
@@ -50,7 +50,7 @@ class StereoVideoRenderTest {
     static void start() {
         r = GlTestSupport.startOrSkip(W, H);
         r.run(() -> {
-            scene = new SceneGraph(SiteFrame.identity(), r.app().getAssetManager());
+            scene = new SceneGraph(JmeSiteFrame.identity(), r.app().getAssetManager());
             // The model: a green wall 2.5 m ahead, in front of the augmentation's ball.
             Geometry wall = Shapes3D.geometry("wall", new Box(0.6f, 0.7f, 0.05f),
                     Shapes3D.flat(r.app().getAssetManager(), ColorRGBA.Green));

@@ -3,6 +3,7 @@ package org.indoorar.scene.vrml;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
+import org.indoorar.common.testing.RealData;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -24,11 +25,7 @@ class Xj3dSuiteTest {
     Path dir;
 
     private static Path suite() {
-        String shared = System.getProperty("indoorar.sharedDir");
-        assumeTrue(shared != null, "indoorar.sharedDir not set");
-        Path p = Path.of(shared, "realdata", "vrml97_xj3d_parsetest", "parsetest");
-        assumeTrue(Files.isDirectory(p), "xj3d parse tests absent");
-        return p;
+        return RealData.path(RealData.XJ3D + "/parsetest");
     }
 
     @Test

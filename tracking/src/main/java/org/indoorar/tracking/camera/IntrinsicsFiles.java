@@ -17,7 +17,7 @@ import javax.xml.stream.XMLStreamConstants;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
 import org.indoorar.common.io.AtomicFiles;
-import org.indoorar.tracking.io.InputFileException;
+import org.indoorar.common.error.InputException;
 
 /**
  * Camera intrinsics files in OpenCV's FileStorage formats, YAML ({@code .yml}, {@code .yaml}) and XML
@@ -28,7 +28,7 @@ import org.indoorar.tracking.io.InputFileException;
  *
  * <p>OpenCV's Java bindings have no FileStorage, so this class reads and writes the subset of the two
  * formats those files use itself. Errors name the file, line and column:
- * {@link InputFileException}. Writing is atomic (temporary file, then move).
+ * {@link InputException}. Writing is atomic (temporary file, then move).
  */
 public final class IntrinsicsFiles {
 
@@ -53,7 +53,7 @@ public final class IntrinsicsFiles {
     /**
      * Reads intrinsics; the file must give {@code image_width} and {@code image_height}.
      *
-     * @throws InputFileException when the file is missing, malformed or incomplete
+     * @throws InputException when the file is missing, malformed or incomplete
      */
     public static CameraIntrinsics read(Path file) {
         return read(file, 0, 0);
@@ -68,9 +68,9 @@ public final class IntrinsicsFiles {
         try {
             text = Files.readString(file, StandardCharsets.UTF_8);
         } catch (NoSuchFileException e) {
-            throw new InputFileException(file, 0, 0, "no such file");
+            throw new InputException(file, 0, 0, "no such file");
         } catch (IOException e) {
-            throw new InputFileException(file, 0, 0, "cannot be read: " + e.getMessage(), e);
+            throw new InputException(file, 0, 0, "cannot be read: " + e.getMessage(), e);
         }
         String head = text.stripLeading();
         Map<String, Node> nodes = head.startsWith("<") ? new XmlReader(file).read(text) : new YamlReader(file).read(text);
@@ -110,21 +110,21 @@ public final class IntrinsicsFiles {
     private static CameraIntrinsics toIntrinsics(Path file, Map<String, Node> nodes, int defW, int defH) {
         Node km = nodes.get("camera_matrix");
         if (km == null) {
-            throw new InputFileException(file, 0, 0, "no camera_matrix (an OpenCV camera intrinsics file has "
+            throw new InputException(file, 0, 0, "no camera_matrix (an OpenCV camera intrinsics file has "
                     + "image_width, image_height, camera_matrix and distortion_coefficients)");
         }
         MatrixNode k = matrix(file, "camera_matrix", km);
         if (k.rows() != 3 || k.cols() != 3) {
-            throw new InputFileException(file, k.line(), k.column(), "camera_matrix must be 3x3, it is "
+            throw new InputException(file, k.line(), k.column(), "camera_matrix must be 3x3, it is "
                     + k.rows() + "x" + k.cols());
         }
         double[] d = k.data();
         if (d[3] != 0 || d[6] != 0 || d[7] != 0 || Math.abs(d[8] - 1) > 1e-9) {
-            throw new InputFileException(file, k.line(), k.column(),
+            throw new InputException(file, k.line(), k.column(),
                     "camera_matrix must be [fx 0 cx; 0 fy cy; 0 0 1], its last rows are not");
         }
         if (Math.abs(d[1]) > 1e-9 * Math.abs(d[0])) {
-            throw new InputFileException(file, k.line(), k.column(), "camera_matrix has a skew of " + d[1]
+            throw new InputException(file, k.line(), k.column(), "camera_matrix has a skew of " + d[1]
                     + "; skewed cameras are not supported");
         }
         double[] dist = new double[0];
@@ -132,12 +132,12 @@ public final class IntrinsicsFiles {
         if (dn != null) {
             MatrixNode dm = matrix(file, "distortion_coefficients", dn);
             if (dm.rows() != 1 && dm.cols() != 1 && dm.data().length > 0) {
-                throw new InputFileException(file, dm.line(), dm.column(), "distortion_coefficients must be 1xN or Nx1, it is "
+                throw new InputException(file, dm.line(), dm.column(), "distortion_coefficients must be 1xN or Nx1, it is "
                         + dm.rows() + "x" + dm.cols());
             }
             int n = dm.data().length;
             if (n != 0 && n != 4 && n != 5 && n != 8 && n != 12 && n != 14) {
-                throw new InputFileException(file, dm.line(), dm.column(), "distortion_coefficients has " + n
+                throw new InputException(file, dm.line(), dm.column(), "distortion_coefficients has " + n
                         + " values; OpenCV uses 4, 5, 8, 12 or 14");
             }
             dist = dm.data();
@@ -147,7 +147,7 @@ public final class IntrinsicsFiles {
         try {
             return new CameraIntrinsics(w, h, d[0], d[4], d[2], d[5], dist);
         } catch (IllegalArgumentException e) {
-            throw new InputFileException(file, k.line(), k.column(), e.getMessage(), e);
+            throw new InputException(file, k.line(), k.column(), e.getMessage(), e);
         }
     }
 
@@ -157,11 +157,11 @@ public final class IntrinsicsFiles {
             if (def > 0) {
                 return def;
             }
-            throw new InputFileException(file, 0, 0, "no " + key + ": the file does not say which image size it was"
+            throw new InputException(file, 0, 0, "no " + key + ": the file does not say which image size it was"
                     + " calibrated for (give the size separately)");
         }
         if (!(n instanceof Scalar s)) {
-            throw new InputFileException(file, n.line(), n.column(), key + " must be a number, it is a matrix");
+            throw new InputException(file, n.line(), n.column(), key + " must be a number, it is a matrix");
         }
         try {
             int v = Integer.parseInt(s.text().trim());
@@ -170,7 +170,7 @@ public final class IntrinsicsFiles {
             }
             return v;
         } catch (NumberFormatException e) {
-            throw new InputFileException(file, s.line(), s.column(), key + " must be a positive whole number of pixels,"
+            throw new InputException(file, s.line(), s.column(), key + " must be a positive whole number of pixels,"
                     + " got \"" + s.text() + "\"");
         }
     }
@@ -179,7 +179,7 @@ public final class IntrinsicsFiles {
         if (n instanceof MatrixNode m) {
             return m;
         }
-        throw new InputFileException(file, n.line(), n.column(), key + " must be an opencv-matrix (rows, cols, dt, data)");
+        throw new InputException(file, n.line(), n.column(), key + " must be an opencv-matrix (rows, cols, dt, data)");
     }
 
     // ----------------------------------------------------------------------------------------------
@@ -351,8 +351,8 @@ public final class IntrinsicsFiles {
             }
         }
 
-        private InputFileException error(int zeroBasedLine, int col, String msg) {
-            return new InputFileException(file, zeroBasedLine + 1, col, msg);
+        private InputException error(int zeroBasedLine, int col, String msg) {
+            return new InputException(file, zeroBasedLine + 1, col, msg);
         }
 
         private static int indent(String t) {
@@ -446,10 +446,10 @@ public final class IntrinsicsFiles {
             } catch (XMLStreamException e) {
                 int line = e.getLocation() == null ? 0 : e.getLocation().getLineNumber();
                 int col = e.getLocation() == null ? 0 : e.getLocation().getColumnNumber();
-                throw new InputFileException(file, Math.max(line, 0), Math.max(col, 0), "not well-formed XML: "
+                throw new InputException(file, Math.max(line, 0), Math.max(col, 0), "not well-formed XML: "
                         + cleanMessage(e.getMessage()), e);
             } catch (IOException e) {
-                throw new InputFileException(file, 0, 0, e.getMessage(), e);
+                throw new InputException(file, 0, 0, e.getMessage(), e);
             } finally {
                 if (r != null) {
                     try {
@@ -503,7 +503,7 @@ public final class IntrinsicsFiles {
                     case "cols" -> cols = count(text, l, c, key + " cols");
                     case "dt" -> {
                         if (!text.matches("[ucwsifd]")) {
-                            throw new InputFileException(file, l, c, key + " dt must be one of u c w s i f d, got \""
+                            throw new InputException(file, l, c, key + " dt must be one of u c w s i f d, got \""
                                     + text + "\"");
                         }
                     }
@@ -516,19 +516,19 @@ public final class IntrinsicsFiles {
                             try {
                                 data[p] = parseNumber(parts[p]);
                             } catch (NumberFormatException e) {
-                                throw new InputFileException(file, l, c, "value " + (p + 1) + " of " + key
+                                throw new InputException(file, l, c, "value " + (p + 1) + " of " + key
                                         + " data is not a number: \"" + parts[p] + "\"");
                             }
                         }
                     }
-                    default -> throw new InputFileException(file, l, c, "unknown element <" + name + "> in " + key);
+                    default -> throw new InputException(file, l, c, "unknown element <" + name + "> in " + key);
                 }
             }
             if (rows == null || cols == null || data == null) {
-                throw new InputFileException(file, line, col, key + " needs rows, cols, dt and data");
+                throw new InputException(file, line, col, key + " needs rows, cols, dt and data");
             }
             if (data.length != rows * cols) {
-                throw new InputFileException(file, dataLine, dataCol, key + " is " + rows + "x" + cols + " but has "
+                throw new InputException(file, dataLine, dataCol, key + " is " + rows + "x" + cols + " but has "
                         + data.length + " values");
             }
             return new MatrixNode(rows, cols, data, line, col);
@@ -542,12 +542,12 @@ public final class IntrinsicsFiles {
                 }
                 return n;
             } catch (NumberFormatException e) {
-                throw new InputFileException(file, line, col, what + " must be a whole number, got \"" + v + "\"");
+                throw new InputException(file, line, col, what + " must be a whole number, got \"" + v + "\"");
             }
         }
 
-        private InputFileException error(XMLStreamReader r, String msg) {
-            return new InputFileException(file, r.getLocation().getLineNumber(), r.getLocation().getColumnNumber(), msg);
+        private InputException error(XMLStreamReader r, String msg) {
+            return new InputException(file, r.getLocation().getLineNumber(), r.getLocation().getColumnNumber(), msg);
         }
     }
 

@@ -1,8 +1,8 @@
 package org.indoorar.tracking.engine;
 
 import java.util.List;
-import org.indoorar.config.geom.Pose;
-import org.indoorar.tracking.TrackedPose;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.pose.TrackedPose;
 import org.indoorar.tracking.detect.MarkerDetection;
 import org.indoorar.tracking.fuse.WorldFix;
 

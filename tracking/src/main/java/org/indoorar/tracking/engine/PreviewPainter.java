@@ -2,7 +2,7 @@ package org.indoorar.tracking.engine;
 
 import java.util.Locale;
 import java.util.Map;
-import org.indoorar.config.geom.Pose;
+import org.indoorar.common.geom.Pose;
 import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.indoorar.tracking.detect.MarkerDetection;
 import org.indoorar.tracking.pose.MarkerPose;

@@ -7,10 +7,10 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
 import java.util.stream.Collectors;
-import org.indoorar.config.geom.Pose;
+import org.indoorar.common.geom.Pose;
 import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;
-import org.indoorar.tracking.TrackedPose;
+import org.indoorar.common.pose.TrackedPose;
 import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.indoorar.tracking.detect.CornerRefinement;
 import org.indoorar.tracking.detect.EdgeCornerRefiner;
@@ -300,7 +300,7 @@ public final class TrackingPipeline implements AutoCloseable {
      * @param lastUser the user's last unsmoothed pose in the world
      */
     static MarkerPose resolveFromUserPose(MarkerPose pose, MarkerEntry marker, Pose lastUser) {
-        if (!marker.rotation().equals(org.indoorar.config.geom.Vec3.ZERO)) {
+        if (!marker.rotation().equals(org.indoorar.common.geom.Vec3.ZERO)) {
             return pose;
         }
         Pose predicted = Pose.of(marker.cameraFromMarker(lastUser));

@@ -2,7 +2,7 @@ package org.indoorar.tracking.fuse;
 
 import java.util.List;
 import java.util.Map;
-import org.indoorar.config.geom.Pose;
+import org.indoorar.common.geom.Pose;
 import org.indoorar.tracking.pose.MarkerPose;
 
 /**

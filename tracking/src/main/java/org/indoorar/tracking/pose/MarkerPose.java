@@ -1,6 +1,6 @@
 package org.indoorar.tracking.pose;
 
-import org.indoorar.config.geom.Pose;
+import org.indoorar.common.geom.Pose;
 import org.joml.Matrix4d;
 
 /**

@@ -3,7 +3,7 @@ package org.indoorar.tracking.pose;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
-import org.indoorar.config.geom.Pose;
+import org.indoorar.common.geom.Pose;
 import org.indoorar.tracking.OpenCvNatives;
 import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.indoorar.tracking.detect.MarkerDetection;

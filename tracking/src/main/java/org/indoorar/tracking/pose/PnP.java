@@ -1,8 +1,8 @@
 package org.indoorar.tracking.pose;
 
-import org.indoorar.config.geom.Pose;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
 import org.joml.Matrix3d;
 import org.joml.Matrix4d;
 import org.joml.Quaterniond;

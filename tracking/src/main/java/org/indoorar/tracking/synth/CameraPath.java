@@ -2,10 +2,10 @@ package org.indoorar.tracking.synth;
 
 import java.util.List;
 import java.util.Objects;
-import org.indoorar.config.geom.Pose;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
-import org.indoorar.tracking.TrackedPose;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
+import org.indoorar.common.pose.TrackedPose;
 import org.joml.Matrix3d;
 import org.joml.Quaterniond;
 

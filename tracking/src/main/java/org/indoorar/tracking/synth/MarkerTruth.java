@@ -1,6 +1,6 @@
 package org.indoorar.tracking.synth;
 
-import org.indoorar.config.geom.Pose;
+import org.indoorar.common.geom.Pose;
 
 /**
  * The exact ground truth of one marker in one synthetic frame.

@@ -1,7 +1,7 @@
 package org.indoorar.tracking.synth;
 
 import java.util.Objects;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 
 /**
  * An infinite textured plane of the synthetic scene: a wall, the floor or the ceiling.

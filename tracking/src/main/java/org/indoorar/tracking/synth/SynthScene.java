@@ -3,7 +3,7 @@ package org.indoorar.tracking.synth;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;
 

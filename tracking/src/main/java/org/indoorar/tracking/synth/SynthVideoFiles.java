@@ -3,7 +3,7 @@ package org.indoorar.tracking.synth;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.function.IntConsumer;
-import org.indoorar.tracking.io.PoseCsvWriter;
+import org.indoorar.common.pose.PoseCsvWriter;
 import org.indoorar.tracking.video.MjpegAviWriter;
 
 /**

@@ -2,7 +2,7 @@ package org.indoorar.tracking.synth;
 
 import java.util.List;
 import java.util.Optional;
-import org.indoorar.tracking.TrackedPose;
+import org.indoorar.common.pose.TrackedPose;
 import org.indoorar.tracking.video.Frame;
 
 /**

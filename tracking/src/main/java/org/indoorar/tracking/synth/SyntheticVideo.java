@@ -62,7 +62,7 @@ public final class SyntheticVideo implements VideoSource {
         // motion blur: the poses while the shutter is open, centred on the frame's time (the centre itself is
         // the frame's pose, rendered by the renderer as the truth)
         int n = rs.exposureSamples();
-        java.util.List<org.indoorar.config.geom.Pose> open = new java.util.ArrayList<>();
+        java.util.List<org.indoorar.common.geom.Pose> open = new java.util.ArrayList<>();
         for (int j = 0; j < n; j++) {
             if (j == n / 2) {
                 continue;

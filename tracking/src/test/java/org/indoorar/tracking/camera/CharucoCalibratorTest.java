@@ -3,12 +3,12 @@ package org.indoorar.tracking.camera;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
+import org.indoorar.common.testing.RealData;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import org.indoorar.config.library.ArucoDictionary;
 import org.indoorar.tracking.OpenCvNatives;
-import org.indoorar.tracking.SharedData;
 import org.indoorar.tracking.video.MjpegAviWriter;
 import org.indoorar.tracking.video.VideoFileSource;
 import org.junit.jupiter.api.BeforeAll;
@@ -47,7 +47,7 @@ class CharucoCalibratorTest {
      */
     @Test
     void theFourTutorialPhotosGiveTheTutorialsIntrinsics() {
-        Path dir = SharedData.realdata("aruco_opencv_contrib_tutorial");
+        Path dir = RealData.path("aruco_opencv_contrib_tutorial");
         CameraIntrinsics reference = IntrinsicsFiles.read(dir.resolve("tutorial_camera_charuco.yml"));
         try (CharucoCalibrator c = new CharucoCalibrator(CharucoBoardSpec.parse("5x7:0.04:0.02:DICT_6X6_250"))) {
             for (int i = 0; i < 4; i++) {

@@ -4,11 +4,11 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
+import org.indoorar.common.testing.RealData;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Map;
-import org.indoorar.tracking.SharedData;
-import org.indoorar.tracking.io.InputFileException;
+import org.indoorar.common.error.InputException;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -19,7 +19,7 @@ class IntrinsicsFilesTest {
 
     @Test
     void readsOpenCvsCharucoCalibrationSample() {
-        CameraIntrinsics k = IntrinsicsFiles.read(SharedData.realdata("aruco_opencv_contrib_tutorial/tutorial_camera_charuco.yml"));
+        CameraIntrinsics k = IntrinsicsFiles.read(RealData.path("aruco_opencv_contrib_tutorial/tutorial_camera_charuco.yml"));
         assertThat(k.width()).isEqualTo(640);
         assertThat(k.height()).isEqualTo(480);
         assertThat(k.fx()).isEqualTo(4.5251072219637672e+02);
@@ -32,9 +32,9 @@ class IntrinsicsFilesTest {
 
     @Test
     void readsTheOlderSampleWithoutImageSizeOnlyWhenASizeIsGiven() {
-        Path f = SharedData.realdata("aruco_opencv_contrib_tutorial/tutorial_camera_params.yml");
+        Path f = RealData.path("aruco_opencv_contrib_tutorial/tutorial_camera_params.yml");
         assertThatThrownBy(() -> IntrinsicsFiles.read(f))
-                .isInstanceOf(InputFileException.class).hasMessageContaining("no image_width");
+                .isInstanceOf(InputException.class).hasMessageContaining("no image_width");
         CameraIntrinsics k = IntrinsicsFiles.read(f, 640, 480);
         assertThat(k.fx()).isEqualTo(628.158);
         assertThat(k.fy()).isEqualTo(628.156);
@@ -46,7 +46,7 @@ class IntrinsicsFilesTest {
     /** The ubiquity photos' camera (given in their upstream test as ROS CameraInfo) as an OpenCV XML file. */
     @Test
     void ubiquityCameraAsOpenCvXml() throws Exception {
-        SharedData.realdata("aruco_ubiquity_fiducials/aruco_images_test.cpp.txt");
+        RealData.path("aruco_ubiquity_fiducials/aruco_images_test.cpp.txt");
         String xml = """
                 <?xml version="1.0"?>
                 <opencv_storage>
@@ -156,7 +156,7 @@ class IntrinsicsFilesTest {
                    dt: d
                    data: [ 500., 0., 320., 0., 500., 24o., 0., 0., 1. ]
                 """);
-        assertThatThrownBy(() -> IntrinsicsFiles.read(f)).isInstanceOf(InputFileException.class)
+        assertThatThrownBy(() -> IntrinsicsFiles.read(f)).isInstanceOf(InputException.class)
                 .hasMessageContaining("bad.yml:9:")
                 .hasMessageContaining("\"24o.\"");
         Files.writeString(f, """
@@ -170,10 +170,10 @@ class IntrinsicsFilesTest {
                    data: [ 500., 0., 320., 0., 500., 240.,
                       0., 0. ]
                 """);
-        assertThatThrownBy(() -> IntrinsicsFiles.read(f)).isInstanceOf(InputFileException.class)
+        assertThatThrownBy(() -> IntrinsicsFiles.read(f)).isInstanceOf(InputException.class)
                 .hasMessageContaining("bad.yml:8:").hasMessageContaining("3x3 but has 8 values");
         Files.writeString(f, "%YAML:1.0\nimage_width: 640\nimage_height: -4\n");
-        assertThatThrownBy(() -> IntrinsicsFiles.read(f)).isInstanceOf(InputFileException.class)
+        assertThatThrownBy(() -> IntrinsicsFiles.read(f)).isInstanceOf(InputException.class)
                 .hasMessageContaining("no camera_matrix");
     }
 
@@ -182,19 +182,19 @@ class IntrinsicsFilesTest {
         Path f = dir.resolve("bad.xml");
         Files.writeString(f, "<?xml version=\"1.0\"?>\n<opencv_storage>\n<image_width>640</image_width>\n"
                 + "<image_height>480\n</opencv_storage>\n");
-        assertThatThrownBy(() -> IntrinsicsFiles.read(f)).isInstanceOf(InputFileException.class)
+        assertThatThrownBy(() -> IntrinsicsFiles.read(f)).isInstanceOf(InputException.class)
                 .hasMessageContaining("bad.xml:5:").hasMessageContaining("not well-formed XML");
         Files.writeString(f, "<?xml version=\"1.0\"?>\n<opencv_storage>\n<image_width>640</image_width>\n"
                 + "<image_height>48O</image_height>\n<camera_matrix type_id=\"opencv-matrix\"><rows>3</rows><cols>3</cols>"
                 + "<dt>d</dt><data>1 0 1 0 1 1 0 0 1</data></camera_matrix>\n</opencv_storage>\n");
-        assertThatThrownBy(() -> IntrinsicsFiles.read(f)).isInstanceOf(InputFileException.class)
+        assertThatThrownBy(() -> IntrinsicsFiles.read(f)).isInstanceOf(InputException.class)
                 .hasMessageContaining("bad.xml:4:").hasMessageContaining("image_height must be a positive whole number");
     }
 
     @Test
     void missingFileIsAClearError() {
         assertThatThrownBy(() -> IntrinsicsFiles.read(dir.resolve("none.yml")))
-                .isInstanceOf(InputFileException.class).hasMessageEndingWith("none.yml: no such file");
+                .isInstanceOf(InputException.class).hasMessageEndingWith("none.yml: no such file");
     }
 
     @Test

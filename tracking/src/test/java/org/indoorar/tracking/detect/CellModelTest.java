@@ -4,7 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.indoorar.config.geom.Pose;
+import org.indoorar.common.geom.Pose;
 import org.indoorar.config.library.MarkerLibrary;
 import org.indoorar.tracking.OpenCvNatives;
 import org.indoorar.tracking.engine.WorldScenes;

@@ -2,6 +2,7 @@ package org.indoorar.tracking.detect;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import org.indoorar.common.testing.RealData;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -51,8 +52,8 @@ class RealPhotoDetectionTest {
 
     @Test
     void theSixMarkersOfTheTutorialPhotoAreAtOpenCvsExpectedCorners() throws IOException {
-        Path photo = RealData.realData("aruco_opencv_contrib_tutorial/singlemarkersoriginal.jpg");
-        Path gold = RealData.realData("aruco_opencv_contrib_tutorial/gold_corners_from_opencv_test_aruco_tutorial.json");
+        Path photo = RealData.path("aruco_opencv_contrib_tutorial/singlemarkersoriginal.jpg");
+        Path gold = RealData.path("aruco_opencv_contrib_tutorial/gold_corners_from_opencv_test_aruco_tutorial.json");
         Map<Integer, double[]> expected = goldCorners(gold, "singlemarkersoriginal.jpg");
         assertThat(expected).hasSize(6);
         OpenCvNatives.load();
@@ -102,7 +103,7 @@ class RealPhotoDetectionTest {
 
     @Test
     void theEdgeFitMovesTheUbiquityPhotoCornersOnlySlightlyFromTheirGoldCorners() throws IOException {
-        Path photo = RealData.realData("aruco_ubiquity_fiducials/tag_245-246_d7_14cm.png");
+        Path photo = RealData.path("aruco_ubiquity_fiducials/tag_245-246_d7_14cm.png");
         OpenCvNatives.load();
         Mat img = Imgcodecs.imread(photo.toString());
         List<MarkerDetection> found;

@@ -3,7 +3,7 @@ package org.indoorar.tracking.engine;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
-import org.indoorar.config.geom.Pose;
+import org.indoorar.common.geom.Pose;
 import org.indoorar.config.library.MarkerLibrary;
 import org.indoorar.tracking.OpenCvNatives;
 import org.indoorar.tracking.synth.SyntheticFrame;

@@ -2,8 +2,8 @@ package org.indoorar.tracking.engine;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.indoorar.config.geom.Pose;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.config.library.ArucoDictionary;
 import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;

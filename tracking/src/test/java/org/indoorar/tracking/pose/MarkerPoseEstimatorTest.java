@@ -2,16 +2,16 @@ package org.indoorar.tracking.pose;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import org.indoorar.common.testing.RealData;
 import java.util.List;
 import java.util.Optional;
-import org.indoorar.config.geom.Pose;
+import org.indoorar.common.geom.Pose;
 import org.indoorar.config.library.ArucoDictionary;
 import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;
 import org.indoorar.tracking.OpenCvNatives;
 import org.indoorar.tracking.detect.MarkerDetection;
 import org.indoorar.tracking.detect.MarkerDetector;
-import org.indoorar.tracking.detect.RealData;
 import org.indoorar.tracking.detect.UbiquityCamera;
 import org.indoorar.tracking.engine.WorldScenes;
 import org.indoorar.tracking.synth.SyntheticFrame;
@@ -89,7 +89,7 @@ class MarkerPoseEstimatorTest {
 
     @Test
     void theTwoUbiquityMarkersAreFoundAbout224MillimetresApart() {
-        var photo = RealData.realData("aruco_ubiquity_fiducials/tag_245-246_d7_14cm.png");
+        var photo = RealData.path("aruco_ubiquity_fiducials/tag_245-246_d7_14cm.png");
         OpenCvNatives.load();
         Mat img = Imgcodecs.imread(photo.toString());
         List<MarkerDetection> ds;

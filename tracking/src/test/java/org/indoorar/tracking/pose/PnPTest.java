@@ -2,9 +2,9 @@ package org.indoorar.tracking.pose;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import org.indoorar.config.geom.Pose;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.tracking.OpenCvNatives;
 import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.joml.Quaterniond;

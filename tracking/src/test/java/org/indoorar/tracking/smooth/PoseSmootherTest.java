@@ -3,9 +3,9 @@ package org.indoorar.tracking.smooth;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.Random;
-import org.indoorar.config.geom.Pose;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
 import org.joml.Quaterniond;
 import org.junit.jupiter.api.Test;
 

@@ -5,10 +5,10 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
 import java.util.List;
-import org.indoorar.config.geom.Pose;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
-import org.indoorar.tracking.TrackedPose;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
+import org.indoorar.common.pose.TrackedPose;
 import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.indoorar.tracking.video.Frame;
 import org.joml.Quaterniond;

@@ -10,7 +10,7 @@ import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.app.cli.Vec3Converter;
 import org.indoorar.app.cli.library.Libraries;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.config.library.ArucoDictionary;
 import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;

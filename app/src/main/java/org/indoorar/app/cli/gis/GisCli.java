@@ -39,8 +39,6 @@ final class GisCli {
         }
         try {
             return SiteLoader.load(files, crs, options);
-        } catch (GisDataException e) {
-            throw new UserError(e.getMessage(), e);
         } catch (NoSuchFileException e) {
             throw new UserError(e.getFile() + ": no such file", e);
         } catch (IOException e) {

@@ -65,8 +65,6 @@ public final class GisConvertCommand implements Callable<Integer> {
         List<FeatureLayer> layers;
         try {
             layers = Layers.read(in);
-        } catch (GisDataException e) {
-            throw new UserError(e.getMessage(), e);
         } catch (IOException e) {
             throw new UserError(in + ": cannot read: " + UserError.reason(e), e);
         }

@@ -50,8 +50,6 @@ public final class GisInfoCommand implements Callable<Integer> {
             List<FeatureLayer> layers;
             try {
                 layers = Layers.read(f);
-            } catch (GisDataException e) {
-                throw new UserError(e.getMessage(), e);
             } catch (IOException e) {
                 throw new UserError(f + ": cannot read: " + UserError.reason(e), e);
             }

@@ -21,7 +21,7 @@ import org.indoorar.gis.map.UserLocation;
 import org.indoorar.gis.model.BuildingOptions;
 import org.indoorar.gis.model.Site;
 import org.indoorar.gis.track.TrackLayers;
-import org.indoorar.gis.track.TrackPoint;
+import org.indoorar.common.pose.TrackedPose;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -90,18 +90,16 @@ public final class GisMapCommand implements Callable<Integer> {
             if (!Files.isRegularFile(track)) {
                 throw new UserError(track + ": no such file");
             }
-            List<TrackPoint> t;
+            List<TrackedPose> t;
             try {
                 t = TrackLayers.read(track, site);
-            } catch (GisDataException e) {
-                throw new UserError(e.getMessage(), e);
             } catch (IOException e) {
                 throw new UserError(track + ": cannot read: " + UserError.reason(e), e);
             }
             scene = scene.withTrail(TrackLayers.trail(t));
             for (int i = t.size() - 1; i >= 0; i--) {
                 if (t.get(i).tracked()) {
-                    user = new UserLocation(t.get(i).x(), t.get(i).y(), t.get(i).headingDeg());
+                    user = UserLocation.of(t.get(i));
                     break;
                 }
             }

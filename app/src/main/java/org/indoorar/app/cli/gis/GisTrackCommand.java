@@ -12,7 +12,7 @@ import org.indoorar.app.cli.UserError;
 import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.track.TrackLayers;
-import org.indoorar.gis.track.TrackPoint;
+import org.indoorar.common.pose.TrackedPose;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -50,11 +50,9 @@ public final class GisTrackCommand implements Callable<Integer> {
             throw new UserError("--out " + out + ": a track layer is written as .gpkg or .geojson");
         }
         Crs site = GisCli.crs(crs);
-        List<TrackPoint> t;
+        List<TrackedPose> t;
         try {
             t = TrackLayers.read(in, site);
-        } catch (GisDataException e) {
-            throw new UserError(e.getMessage(), e);
         } catch (IOException e) {
             throw new UserError(in + ": cannot read: " + UserError.reason(e), e);
         }
@@ -65,7 +63,7 @@ public final class GisTrackCommand implements Callable<Integer> {
         } catch (IOException e) {
             throw new UserError(out + ": cannot write: " + UserError.reason(e), e);
         }
-        long tracked = t.stream().filter(TrackPoint::tracked).count();
+        long tracked = t.stream().filter(TrackedPose::tracked).count();
         PrintWriter p = spec.commandLine().getOut();
         p.printf(Locale.ROOT, "wrote %s: %d frames, %d tracked, %d lost%n", out, t.size(), tracked, t.size() - tracked);
         p.flush();

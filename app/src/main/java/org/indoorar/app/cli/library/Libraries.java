@@ -14,11 +14,7 @@ public final class Libraries {
 
     /** Loads a library; every problem becomes one line of the error. */
     public static MarkerLibrary load(Path file) {
-        try {
-            return MarkerLibraryXml.load(file);
-        } catch (MarkerLibraryException e) {
-            throw new UserError(e.getMessage());
-        }
+        return MarkerLibraryXml.load(file);
     }
 
     /** Saves a library atomically. */

@@ -61,21 +61,17 @@ public final class LibraryImportLegacyCommand implements Callable<Integer> {
         if (Files.exists(out) && !force) {
             throw new UserError(out + ": exists already; give --force to replace it");
         }
-        try {
-            Map<String, Integer> ids = idMap == null ? Map.of() : LegacyImporter.readIdMap(idMap);
-            LegacyImporter.Result r = new LegacyImporter(dict, crs, ids).importFile(in);
-            r.warnings().forEach(w -> spec.commandLine().getErr().println("warning: " + w));
-            MarkerLibrary lib = r.library();
-            Libraries.save(lib, out);
-            spec.commandLine().getOut().printf("%s: %d marker%s imported from %s%n", out, lib.size(),
-                    lib.size() == 1 ? "" : "s", in);
-            lib.markers().forEach(m -> spec.commandLine().getOut().printf("  id %d <- %s%n", m.markerId(),
-                    m.note() == null ? "(MarkerId given)" : m.note()));
-            spec.commandLine().getOut().flush();
-            spec.commandLine().getErr().flush();
-            return ExitCodes.OK;
-        } catch (MarkerLibraryException e) {
-            throw new UserError(e.getMessage());
-        }
+        Map<String, Integer> ids = idMap == null ? Map.of() : LegacyImporter.readIdMap(idMap);
+        LegacyImporter.Result r = new LegacyImporter(dict, crs, ids).importFile(in);
+        r.warnings().forEach(w -> spec.commandLine().getErr().println("warning: " + w));
+        MarkerLibrary lib = r.library();
+        Libraries.save(lib, out);
+        spec.commandLine().getOut().printf("%s: %d marker%s imported from %s%n", out, lib.size(),
+                lib.size() == 1 ? "" : "s", in);
+        lib.markers().forEach(m -> spec.commandLine().getOut().printf("  id %d <- %s%n", m.markerId(),
+                m.note() == null ? "(MarkerId given)" : m.note()));
+        spec.commandLine().getOut().flush();
+        spec.commandLine().getErr().flush();
+        return ExitCodes.OK;
     }
 }

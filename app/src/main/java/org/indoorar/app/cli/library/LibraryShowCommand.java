@@ -3,7 +3,7 @@ package org.indoorar.app.cli.library;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;
 import picocli.CommandLine.Command;

@@ -10,7 +10,7 @@ import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.OpenGlCommand;
 import org.indoorar.app.cli.UserError;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.graph.DisplayMode;
 import org.indoorar.scene.graph.DisplayStyle;
 import org.indoorar.scene.place.Placement;

@@ -8,7 +8,7 @@ import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.app.cli.Vec3Converter;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.vrml.ConversionReport;
 import org.indoorar.scene.vrml.ConvertOptions;
 import org.indoorar.scene.vrml.VrmlException;
@@ -62,11 +62,7 @@ public final class ConvertCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         long t0 = System.nanoTime();
         ConversionReport r;
-        try {
-            r = VrmlToGltf.convert(in, out, new ConvertOptions(Vec3Converter.array(origin), crs, !noInline));
-        } catch (VrmlException e) {
-            throw new UserError(e.getMessage(), e);
-        }
+        r = VrmlToGltf.convert(in, out, new ConvertOptions(Vec3Converter.array(origin), crs, !noInline));
         if (!quiet) {
             for (VrmlWarning w : r.warnings()) {
                 err.println("warning: " + w);

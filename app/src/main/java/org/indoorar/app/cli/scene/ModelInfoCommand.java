@@ -6,6 +6,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.gltf.GlbFile;
@@ -55,9 +56,11 @@ public final class ModelInfoCommand implements Callable<Integer> {
             double[] b = {g.max()[0] + 0.0, g.max()[1] + 0.0, g.max()[2] + 0.0};
             o.println(String.format(Locale.ROOT, "bounds (site, m): x %.3f .. %.3f, y %.3f .. %.3f, z %.3f .. %.3f",
                     a[0], b[0], a[1], b[1], a[2], b[2]));
+            // the world box of the site box: the low corner is (min x, min y, max z) in y-up
+            Vec3 lo = or.siteFrame().yUpToWorld(a[0], a[1], b[2]);
+            Vec3 hi = or.siteFrame().yUpToWorld(b[0], b[1], a[2]);
             o.println(String.format(Locale.ROOT, "bounds (world, m): E %.3f .. %.3f, N %.3f .. %.3f, H %.3f .. %.3f",
-                    or.easting() + a[0], or.easting() + b[0], or.northing() - b[2], or.northing() - a[2],
-                    or.height() + a[1], or.height() + b[1]));
+                    lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z()));
         }
         java.util.List<GlbFile.CameraNode> cams;
         try {
@@ -73,9 +76,9 @@ public final class ModelInfoCommand implements Callable<Integer> {
             double fx = -(2 * (q[0] * q[2] + q[1] * q[3]));
             double fz = -(1 - 2 * (q[0] * q[0] + q[1] * q[1]));
             double heading = (Math.toDegrees(Math.atan2(fx, -fz)) + 360) % 360;
+            Vec3 at = or.siteFrame().yUpToWorld(p[0], p[1], p[2]);
             o.println(String.format(Locale.ROOT, "  %s: at E %.3f, N %.3f, H %.3f, heading %.1f deg, field of view %.1f deg",
-                    c.name() == null ? "(unnamed)" : c.name(), or.easting() + p[0], or.northing() - p[2],
-                    or.height() + p[1], heading, Math.toDegrees(c.yfov())));
+                    c.name() == null ? "(unnamed)" : c.name(), at.x(), at.y(), at.z(), heading, Math.toDegrees(c.yfov())));
         }
         Placement placement;
         try {

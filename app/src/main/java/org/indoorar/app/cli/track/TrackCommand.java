@@ -21,8 +21,8 @@ import org.indoorar.tracking.engine.FrameResult;
 import org.indoorar.tracking.engine.PreviewPainter;
 import org.indoorar.tracking.engine.TrackingEngine;
 import org.indoorar.tracking.engine.TrackingPipeline;
-import org.indoorar.tracking.io.InputFileException;
-import org.indoorar.tracking.io.PoseCsvWriter;
+import org.indoorar.common.error.InputException;
+import org.indoorar.common.pose.PoseCsvWriter;
 import org.indoorar.tracking.video.CameraSource;
 import org.indoorar.tracking.video.Frame;
 import org.indoorar.tracking.video.ImageFolderSource;
@@ -130,11 +130,7 @@ public final class TrackCommand implements Callable<Integer> {
             lib = lib.withTrackingScale(scale);
         }
         CameraIntrinsics read;
-        try {
-            read = IntrinsicsFiles.read(camera);
-        } catch (InputFileException e) {
-            throw new UserError(e.getMessage(), e);
-        }
+        read = IntrinsicsFiles.read(camera);
         for (Path p : new Path[] {out, preview}) {
             if (p != null && p.toAbsolutePath().getParent() != null && !Files.isDirectory(p.toAbsolutePath().getParent())) {
                 throw new UserError(p + ": the folder does not exist");
@@ -256,20 +252,9 @@ public final class TrackCommand implements Callable<Integer> {
     }
 
     /** Writes the tracked rows as a GIS point layer (time, heading, tracked or lost, markers) in the library's CRS. */
-    private void writeTrackLayer(java.util.List<org.indoorar.tracking.TrackedPose> rows, String crs) {
-        java.util.List<org.indoorar.gis.track.TrackPoint> points = new java.util.ArrayList<>(rows.size());
-        for (org.indoorar.tracking.TrackedPose r : rows) {
-            if (!r.tracked()) {
-                points.add(org.indoorar.gis.track.TrackPoint.lost(r.frame(), r.timeMs()));
-            } else {
-                var pos = r.pose().position();
-                var q = r.pose().rotation();
-                points.add(new org.indoorar.gis.track.TrackPoint(r.frame(), r.timeMs(), true, pos.x(), pos.y(), pos.z(),
-                        q.w(), q.x(), q.y(), q.z(), r.markers()));
-            }
-        }
+    private void writeTrackLayer(java.util.List<org.indoorar.common.pose.TrackedPose> rows, String crs) {
         try {
-            org.indoorar.gis.track.TrackLayers.write(points, org.indoorar.gis.crs.Crs.parse(crs), out);
+            org.indoorar.gis.track.TrackLayers.write(rows, org.indoorar.gis.crs.Crs.parse(crs), out);
         } catch (IOException | RuntimeException e) {
             throw new UserError(out + ": cannot write the track layer: " + UserError.reason(e), e);
         }
@@ -335,7 +320,7 @@ public final class TrackCommand implements Callable<Integer> {
         final org.indoorar.app.cli.Progress progress;
 
         /** The rows, kept for a track layer written at the end; null when writing a CSV. */
-        final java.util.List<org.indoorar.tracking.TrackedPose> layerRows;
+        final java.util.List<org.indoorar.common.pose.TrackedPose> layerRows;
 
         /** Frames to take (--max-frames): the engine may track one or two more before it stops. */
         private final long limit;

@@ -11,8 +11,8 @@ import org.indoorar.config.library.MarkerLibrary;
 import org.indoorar.config.library.MarkerLibraryException;
 import org.indoorar.config.library.MarkerLibraryXml;
 import org.indoorar.tracking.camera.CameraIntrinsics;
-import org.indoorar.tracking.io.InputFileException;
-import org.indoorar.tracking.io.PoseCsv;
+import org.indoorar.common.error.InputException;
+import org.indoorar.common.pose.PoseCsv;
 import org.indoorar.tracking.synth.CameraPath;
 import org.indoorar.tracking.synth.RenderSettings;
 import org.indoorar.tracking.synth.Scenarios;
@@ -181,17 +181,9 @@ public final class SynthVideoCommand implements Callable<Integer> {
             if (libraryOut != null) {
                 throw new UserError("--library-out goes with --scenario (with --library the library is yours already)");
             }
-            try {
-                library = MarkerLibraryXml.load(source.custom.library);
-            } catch (MarkerLibraryException e) {
-                throw new UserError(e.getMessage(), e);
-            }
+            library = MarkerLibraryXml.load(source.custom.library);
             CameraPath path;
-            try {
-                path = CameraPath.fromTrack(PoseCsv.read(source.custom.trajectory));
-            } catch (InputFileException e) {
-                throw new UserError(e.getMessage(), e);
-            }
+            path = CameraPath.fromTrack(PoseCsv.read(source.custom.trajectory));
             if (path.size() == 0) {
                 throw new UserError(source.custom.trajectory + ": no tracked rows: nothing to render");
             }

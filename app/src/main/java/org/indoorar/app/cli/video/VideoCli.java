@@ -4,7 +4,7 @@ import java.nio.file.Path;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.indoorar.tracking.camera.IntrinsicsFiles;
-import org.indoorar.tracking.io.InputFileException;
+import org.indoorar.common.error.InputException;
 
 /** Small helpers shared by the video tools: parsing sizes, reading intrinsics as user errors. */
 public final class VideoCli {
@@ -36,10 +36,6 @@ public final class VideoCli {
 
     /** Reads an intrinsics file; when it gives no image size, {@code fallback} (may be null) is taken. */
     static CameraIntrinsics intrinsics(Path file, int[] fallback) {
-        try {
-            return fallback == null ? IntrinsicsFiles.read(file) : IntrinsicsFiles.read(file, fallback[0], fallback[1]);
-        } catch (InputFileException e) {
-            throw new UserError(e.getMessage(), e);
-        }
+        return fallback == null ? IntrinsicsFiles.read(file) : IntrinsicsFiles.read(file, fallback[0], fallback[1]);
     }
 }

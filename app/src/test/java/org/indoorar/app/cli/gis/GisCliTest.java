@@ -97,7 +97,7 @@ class GisCliTest {
         assertThat(r.out()).contains("3 frames, 2 tracked, 1 lost");
         var back = org.indoorar.gis.track.TrackLayers.read(gpkg, org.indoorar.gis.crs.Crs.MTM8);
         assertThat(back).hasSize(3);
-        assertThat(back.get(2).x()).isEqualTo(298601.5);
+        assertThat(back.get(2).pose().position().x()).isEqualTo(298601.5);
         assertThat(back.get(0).markers()).containsExactly(3, 7);
         assertThat(back.get(0).headingDeg()).isCloseTo(90.0, org.assertj.core.data.Offset.offset(1e-9));
         CliRun info = CliRun.of("gis", "info", gpkg.toString());

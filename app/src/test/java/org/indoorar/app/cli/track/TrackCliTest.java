@@ -7,10 +7,10 @@ import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.List;
 import org.indoorar.app.cli.CliRun;
-import org.indoorar.tracking.TrackedPose;
+import org.indoorar.common.pose.TrackedPose;
 import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.indoorar.tracking.camera.IntrinsicsFiles;
-import org.indoorar.tracking.io.PoseCsv;
+import org.indoorar.common.pose.PoseCsv;
 import org.indoorar.tracking.video.VideoFileSource;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -70,17 +70,17 @@ class TrackCliTest {
                     avi.toString(), "--out", layer.toString(), "--no-smoothing");
             assertThat(r.exitCode()).as(r.err()).isZero();
             assertThat(r.out()).contains("wrote " + layer);
-            List<org.indoorar.gis.track.TrackPoint> points =
+            List<org.indoorar.common.pose.TrackedPose> points =
                     org.indoorar.gis.track.TrackLayers.read(layer, org.indoorar.gis.crs.Crs.MTM8);
             assertThat(points).hasSize(6);
             for (int i = 0; i < 6; i++) {
-                org.indoorar.gis.track.TrackPoint p = points.get(i);
+                org.indoorar.common.pose.TrackedPose p = points.get(i);
                 assertThat(p.tracked()).isTrue();
                 assertThat(p.timeMs()).isEqualTo(truth.get(i).timeMs());
                 assertThat(p.markers()).containsExactlyInAnyOrder(3, 7);
                 var t = truth.get(i).pose().position();
-                assertThat(Math.hypot(p.x() - t.x(), p.y() - t.y())).isLessThan(0.01);
-                assertThat(p.z()).isCloseTo(t.z(), org.assertj.core.data.Offset.offset(0.01));
+                assertThat(Math.hypot(p.pose().position().x() - t.x(), p.pose().position().y() - t.y())).isLessThan(0.01);
+                assertThat(p.pose().position().z()).isCloseTo(t.z(), org.assertj.core.data.Offset.offset(0.01));
             }
         }
     }

@@ -3,15 +3,16 @@ package org.indoorar.app.cli.video;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
+import org.indoorar.common.testing.RealData;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.indoorar.app.cli.CliRun;
 import org.indoorar.config.library.MarkerLibraryXml;
-import org.indoorar.tracking.TrackedPose;
+import org.indoorar.common.pose.TrackedPose;
 import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.indoorar.tracking.camera.IntrinsicsFiles;
-import org.indoorar.tracking.io.PoseCsv;
+import org.indoorar.common.pose.PoseCsv;
 import org.indoorar.tracking.video.VideoFileSource;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -75,10 +76,7 @@ class VideoCliTest {
 
     @Test
     void calibratesFromTheTutorialPhotos() throws Exception {
-        String shared = System.getProperty("indoorar.sharedDir");
-        assumeTrue(shared != null);
-        Path src = Path.of(shared, "realdata", "aruco_opencv_contrib_tutorial");
-        assumeTrue(Files.isDirectory(src));
+        Path src = RealData.path(RealData.ARUCO_TUTORIAL);
         Path photos = Files.createDirectory(dir.resolve("photos"));
         for (int i = 0; i < 4; i++) {
             Files.copy(src.resolve("img_0" + i + ".jpg"), photos.resolve("img_0" + i + ".jpg"));

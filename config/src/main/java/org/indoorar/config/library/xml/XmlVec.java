@@ -3,7 +3,7 @@ package org.indoorar.config.library.xml;
 import jakarta.xml.bind.annotation.XmlAttribute;
 import jakarta.xml.bind.annotation.XmlTransient;
 import org.glassfish.jaxb.core.annotation.XmlLocation;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.xml.sax.Locator;
 
 /** JAXB binding of a 3D value: attributes x, y, z. */

@@ -4,18 +4,18 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.data.Offset.offset;
 
+import org.indoorar.common.testing.RealData;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.config.library.ArucoDictionary;
 import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;
 import org.indoorar.config.library.MarkerLibraryException;
 import org.indoorar.config.library.MarkerLibraryXml;
 import org.indoorar.config.library.Problem;
-import org.indoorar.config.testing.SharedData;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -27,7 +27,7 @@ class LegacyImporterTest {
     /** The thesis's own Appendix A example, as printed. */
     @Test
     void importsAppendixAAsPrinted() throws Exception {
-        Path appendix = SharedData.require("thesis/appendix-a-marker-library-as-printed.xml");
+        Path appendix = RealData.shared("thesis/appendix-a-marker-library-as-printed.xml");
         LegacyImporter.Result r = LegacyImporter.withDefaults().importFile(appendix);
         MarkerLibrary lib = r.library();
         assertThat(lib.size()).isEqualTo(3);

@@ -5,13 +5,13 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
 import com.jme3.math.Vector3f;
-import org.indoorar.config.geom.Vec3;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.gltf.Origin;
 import org.junit.jupiter.api.Test;
 
 class SiteFrameTest {
 
-    private final SiteFrame site = new SiteFrame(297_123.456, 5_039_511.305, 31.25);
+    private final JmeSiteFrame site = new JmeSiteFrame(297_123.456, 5_039_511.305, 31.25);
 
     @Test
     void axesFollowTheDesignNotes() {
@@ -19,8 +19,8 @@ class SiteFrameTest {
         assertThat(site.worldToJme(new Vec3(297_124.456, 5_039_511.305, 31.25))).isEqualTo(new Vector3f(1, 0, 0));
         assertThat(site.worldToJme(new Vec3(297_123.456, 5_039_511.305, 33.25))).isEqualTo(new Vector3f(0, 2, 0));
         assertThat(site.worldToJme(new Vec3(297_123.456, 5_039_514.305, 31.25))).isEqualTo(new Vector3f(0, 0, -3));
-        assertThat(SiteFrame.worldDirectionToJme(new Vec3(0, 1, 0))).isEqualTo(new Vector3f(0, 0, -1));
-        assertThat(SiteFrame.jmeDirectionToWorld(new Vector3f(0, 0, -1))).isEqualTo(new Vec3(0, 1, 0));
+        assertThat(JmeSiteFrame.worldDirectionToJme(new Vec3(0, 1, 0))).isEqualTo(new Vector3f(0, 0, -1));
+        assertThat(JmeSiteFrame.jmeDirectionToWorld(new Vector3f(0, 0, -1))).isEqualTo(new Vec3(0, 1, 0));
     }
 
     @Test
@@ -52,7 +52,7 @@ class SiteFrameTest {
     @Test
     void agreesWithTheGltfOrigin() {
         Origin o = new Origin(297_123.456, 5_039_511.305, 31.25, "EPSG:32188");
-        SiteFrame f = SiteFrame.of(o);
+        JmeSiteFrame f = JmeSiteFrame.of(o);
         double[] w = o.toWorld(3, 4, 5);
         Vec3 mine = f.jmeToWorld(3, 4, 5);
         assertThat(mine.x()).isEqualTo(w[0]);
@@ -63,6 +63,6 @@ class SiteFrameTest {
 
     @Test
     void rejectsNonFiniteOrigin() {
-        assertThatThrownBy(() -> new SiteFrame(Double.NaN, 0, 0)).isInstanceOf(IllegalArgumentException.class);
+        assertThatThrownBy(() -> new JmeSiteFrame(Double.NaN, 0, 0)).isInstanceOf(IllegalArgumentException.class);
     }
 }

@@ -1,4 +1,4 @@
-package org.indoorar.config.geom;
+package org.indoorar.common.geom;
 
 import org.joml.Matrix4d;
 import org.joml.Matrix4dc;

@@ -1,5 +1,6 @@
-package org.indoorar.tracking.io;
+package org.indoorar.common.pose;
 
+import org.indoorar.common.error.InputException;
 import java.io.BufferedReader;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -9,10 +10,9 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.indoorar.config.geom.Pose;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
-import org.indoorar.tracking.TrackedPose;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
 
 /**
  * The pose CSV of DESIGN.md, one row per frame under the header {@value #HEADER}.
@@ -24,8 +24,12 @@ import org.indoorar.tracking.TrackedPose;
  * world (9 decimals), and {@code markers}, the ids used, separated by {@code ;}. Untracked rows have
  * {@code tracked=0} and empty pose and marker fields.
  *
- * <p>Reading checks every row and fails with {@link InputFileException} at the file, line and column
- * of the first bad field. Frame indices must increase and timestamps must not decrease.
+ * <p>Reading checks every row and fails with {@link InputException} at the file, line and column
+ * of the first bad field. Frame indices must increase and timestamps must not decrease. Columns
+ * after {@code markers} (such as {@code track}'s {@code err_mm}) are ignored, as the contract says.
+ *
+ * <p>This is the one codec of the pose CSV: tracking writes it, gis reads it as a track layer,
+ * the application replays it.
  */
 public final class PoseCsv {
 
@@ -76,13 +80,13 @@ public final class PoseCsv {
         try (BufferedReader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
             String header = r.readLine();
             if (header == null) {
-                throw new InputFileException(file, 0, 0, "empty file: a pose CSV starts with the header " + HEADER);
+                throw new InputException(file, 0, 0, "empty file: a pose CSV starts with the header " + HEADER);
             }
             if (header.startsWith("\uFEFF")) {
                 header = header.substring(1);
             }
-            if (!header.strip().equals(HEADER)) {
-                throw new InputFileException(file, 1, 1, "the header must be \"" + HEADER + "\", it is \"" + header + "\"");
+            if (!header.strip().equals(HEADER) && !header.startsWith(HEADER + ",")) {
+                throw new InputException(file, 1, 1, "the header must be \"" + HEADER + "\", it is \"" + header + "\"");
             }
             String line;
             int lineNo = 1;
@@ -94,20 +98,20 @@ public final class PoseCsv {
                 }
                 TrackedPose p = parseRow(file, lineNo, line);
                 if (previous != null && p.frame() <= previous.frame()) {
-                    throw new InputFileException(file, lineNo, 1, "frame " + p.frame() + " does not come after frame "
+                    throw new InputException(file, lineNo, 1, "frame " + p.frame() + " does not come after frame "
                             + previous.frame());
                 }
                 if (previous != null && p.timeMs() < previous.timeMs()) {
-                    throw new InputFileException(file, lineNo, line.indexOf(',') + 2, "time_ms " + p.timeMs()
+                    throw new InputException(file, lineNo, line.indexOf(',') + 2, "time_ms " + p.timeMs()
                             + " is before the previous row's " + previous.timeMs());
                 }
                 out.add(p);
                 previous = p;
             }
         } catch (NoSuchFileException e) {
-            throw new InputFileException(file, 0, 0, "no such file");
+            throw new InputException(file, 0, 0, "no such file");
         } catch (IOException e) {
-            throw new InputFileException(file, 0, 0, "cannot be read: " + e.getMessage(), e);
+            throw new InputException(file, 0, 0, "cannot be read: " + e.getMessage(), e);
         }
         return out;
     }
@@ -119,8 +123,8 @@ public final class PoseCsv {
         for (int i = 1; i < f.length; i++) {
             col[i] = col[i - 1] + f[i - 1].length() + 1;
         }
-        if (f.length != COLUMNS) {
-            throw new InputFileException(file, lineNo, 1, "expected " + COLUMNS + " fields (" + HEADER + "), found "
+        if (f.length < COLUMNS) {
+            throw new InputException(file, lineNo, 1, "expected " + COLUMNS + " fields (" + HEADER + "), found "
                     + f.length);
         }
         int frame = (int) parseLong(file, lineNo, col[0] + 1, "frame", f[0], 0, Integer.MAX_VALUE);
@@ -129,14 +133,14 @@ public final class PoseCsv {
         if (tracked.equals("0")) {
             for (int i = 3; i < COLUMNS; i++) {
                 if (!f[i].isBlank()) {
-                    throw new InputFileException(file, lineNo, col[i] + 1, "an untracked row (tracked=0) must leave "
+                    throw new InputException(file, lineNo, col[i] + 1, "an untracked row (tracked=0) must leave "
                             + name(i) + " empty, it has \"" + f[i] + "\"");
                 }
             }
             return TrackedPose.untracked(frame, time);
         }
         if (!tracked.equals("1")) {
-            throw new InputFileException(file, lineNo, col[2] + 1, "tracked must be 0 or 1, got \"" + f[2] + "\"");
+            throw new InputException(file, lineNo, col[2] + 1, "tracked must be 0 or 1, got \"" + f[2] + "\"");
         }
         double[] v = new double[7];
         for (int i = 0; i < 7; i++) {
@@ -147,17 +151,17 @@ public final class PoseCsv {
                 }
                 v[i] = Double.parseDouble(s);
             } catch (NumberFormatException e) {
-                throw new InputFileException(file, lineNo, col[3 + i] + 1, name(3 + i) + " is not a number: \"" + f[3 + i]
+                throw new InputException(file, lineNo, col[3 + i] + 1, name(3 + i) + " is not a number: \"" + f[3 + i]
                         + "\"");
             }
             if (!Double.isFinite(v[i])) {
-                throw new InputFileException(file, lineNo, col[3 + i] + 1, name(3 + i) + " is not finite: \"" + f[3 + i]
+                throw new InputException(file, lineNo, col[3 + i] + 1, name(3 + i) + " is not finite: \"" + f[3 + i]
                         + "\"");
             }
         }
         double norm = Math.sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
         if (Math.abs(norm - 1) > QUATERNION_NORM_TOLERANCE) {
-            throw new InputFileException(file, lineNo, col[6] + 1, String.format(Locale.ROOT,
+            throw new InputException(file, lineNo, col[6] + 1, String.format(Locale.ROOT,
                     "the quaternion (qw,qx,qy,qz) must have norm 1, it has %.9f", norm));
         }
         List<Integer> ids = new ArrayList<>();
@@ -183,7 +187,7 @@ public final class PoseCsv {
             }
             return v;
         } catch (NumberFormatException e) {
-            throw new InputFileException(file, line, col, what + " must be a whole number from " + min
+            throw new InputException(file, line, col, what + " must be a whole number from " + min
                     + (max == Long.MAX_VALUE || max == Integer.MAX_VALUE ? " up" : " to " + max) + ", got \"" + s + "\"");
         }
     }

@@ -1,7 +1,8 @@
-package org.indoorar.tracking;
+package org.indoorar.common.pose;
 
 import java.util.List;
-import org.indoorar.config.geom.Pose;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
 
 /**
  * The tracker's answer for one frame: one row of the pose CSV ({@code frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers}).
@@ -23,5 +24,25 @@ public record TrackedPose(int frame, long timeMs, boolean tracked, Pose pose, Li
 
     public static TrackedPose untracked(int frame, long timeMs) {
         return new TrackedPose(frame, timeMs, false, null, List.of());
+    }
+
+    /**
+     * The direction the camera looks, degrees clockwise from north in [0, 360): the optical axis
+     * (camera +z) turned into world and projected on the ground. NaN when not tracked or when the
+     * camera looks straight up or down.
+     */
+    public double headingDeg() {
+        if (!tracked) {
+            return Double.NaN;
+        }
+        Quat q = pose.rotation();
+        // third column of the rotation matrix: R (0, 0, 1)
+        double e = 2 * (q.x() * q.z() + q.w() * q.y());
+        double n = 2 * (q.y() * q.z() - q.w() * q.x());
+        if (Math.hypot(e, n) < 1e-9) {
+            return Double.NaN;
+        }
+        double h = Math.toDegrees(Math.atan2(e, n));
+        return h < 0 ? h + 360 : h;
     }
 }

@@ -1,4 +1,4 @@
-package org.indoorar.config.geom;
+package org.indoorar.common.geom;
 
 import org.joml.Quaterniond;
 import org.joml.Quaterniondc;

@@ -1,14 +1,14 @@
-package org.indoorar.tracking.io;
+package org.indoorar.common.pose;
 
+import org.indoorar.common.error.InputException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
 import java.util.function.Consumer;
-import org.indoorar.config.geom.Pose;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
-import org.indoorar.tracking.TrackedPose;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
 import org.joml.Quaterniond;
 
 /**
@@ -34,7 +34,7 @@ public final class PoseReplay {
         this.track = List.copyOf(Objects.requireNonNull(track, "track"));
     }
 
-    /** Reads a recorded pose CSV; errors name the file and line ({@link InputFileException}). */
+    /** Reads a recorded pose CSV; errors name the file and line ({@link InputException}). */
     public static PoseReplay read(Path csv) {
         return new PoseReplay(PoseCsv.read(csv));
     }
@@ -123,6 +123,39 @@ public final class PoseReplay {
         Vec3 p = pa.plus(pb.minus(pa).times(f));
         Quaterniond q = a.pose().rotation().toJoml().slerp(b.pose().rotation().toJoml(), f);
         return Optional.of(new Pose(p, Quat.of(q.normalize())));
+    }
+
+    /** The rows up to and including {@code timeMs} (the walk so far, for a trail). */
+    public List<TrackedPose> upTo(long timeMs) {
+        return track.subList(0, indexAtOrBefore(timeMs) + 1);
+    }
+
+    /**
+     * The last tracked row at or before {@code timeMs}: where the user was last seen (a view that
+     * holds the last pose while the markers are lost shows this one); empty before the first.
+     */
+    public Optional<TrackedPose> lastTrackedAt(long timeMs) {
+        for (int i = indexAtOrBefore(timeMs); i >= 0; i--) {
+            if (track.get(i).tracked()) {
+                return Optional.of(track.get(i));
+            }
+        }
+        return Optional.empty();
+    }
+
+    /** Whether the row at or before {@code timeMs} is tracked (false before the first row). */
+    public boolean trackedAt(long timeMs) {
+        return at(timeMs).map(TrackedPose::tracked).orElse(false);
+    }
+
+    /** The first row's timestamp, ms (0 for an empty track). */
+    public long startMs() {
+        return track.isEmpty() ? 0 : track.get(0).timeMs();
+    }
+
+    /** The last row's timestamp, ms (0 for an empty track). */
+    public long endMs() {
+        return track.isEmpty() ? 0 : track.get(track.size() - 1).timeMs();
     }
 
     private int indexAtOrBefore(long timeMs) {

@@ -1,5 +1,6 @@
-package org.indoorar.tracking.io;
+package org.indoorar.common.pose;
 
+import org.indoorar.common.error.InputException;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
@@ -7,10 +8,9 @@ import static org.assertj.core.api.Assertions.within;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import org.indoorar.config.geom.Pose;
-import org.indoorar.config.geom.Quat;
-import org.indoorar.config.geom.Vec3;
-import org.indoorar.tracking.TrackedPose;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Quat;
+import org.indoorar.common.geom.Vec3;
 import org.joml.Quaterniond;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -93,23 +93,23 @@ class PoseCsvTest {
     void badRowsNameLineAndColumn() throws Exception {
         String ok = "0,0,1,300000.5,5039511.25,30,1,0,0,0,4";
         assertThatThrownBy(() -> PoseCsv.read(csv(ok, "1,33,1,300000.5,5039511.25,3O,1,0,0,0,4")))
-                .isInstanceOf(InputFileException.class)
+                .isInstanceOf(InputException.class)
                 .hasMessageEndingWith("bad.csv:3:28: z is not a number: \"3O\"");
         assertThatThrownBy(() -> PoseCsv.read(csv(ok, "1,33,1,1,2,3,0.9,0,0,0,4")))
-                .isInstanceOf(InputFileException.class).hasMessageContaining("bad.csv:3:").hasMessageContaining("norm 1");
+                .isInstanceOf(InputException.class).hasMessageContaining("bad.csv:3:").hasMessageContaining("norm 1");
         assertThatThrownBy(() -> PoseCsv.read(csv(ok, "1,33,0,1,,,,,,,")))
-                .isInstanceOf(InputFileException.class).hasMessageContaining("bad.csv:3:8: an untracked row");
+                .isInstanceOf(InputException.class).hasMessageContaining("bad.csv:3:8: an untracked row");
         assertThatThrownBy(() -> PoseCsv.read(csv(ok, "1,33,1,1,2,3,1,0,0,0")))
-                .isInstanceOf(InputFileException.class).hasMessageContaining("bad.csv:3:1: expected 11 fields");
+                .isInstanceOf(InputException.class).hasMessageContaining("bad.csv:3:1: expected 11 fields");
         assertThatThrownBy(() -> PoseCsv.read(csv(ok, "0,40,0,,,,,,,,")))
-                .isInstanceOf(InputFileException.class).hasMessageContaining("bad.csv:3:1: frame 0 does not come after");
+                .isInstanceOf(InputException.class).hasMessageContaining("bad.csv:3:1: frame 0 does not come after");
         assertThatThrownBy(() -> PoseCsv.read(csv(ok, "1,33,2,,,,,,,,")))
-                .isInstanceOf(InputFileException.class).hasMessageContaining("tracked must be 0 or 1");
+                .isInstanceOf(InputException.class).hasMessageContaining("tracked must be 0 or 1");
         assertThatThrownBy(() -> PoseCsv.read(csv(ok, "1,33,1,1,2,3,1,0,0,0,4;x")))
-                .isInstanceOf(InputFileException.class).hasMessageContaining("bad.csv:3:").hasMessageContaining("marker id");
+                .isInstanceOf(InputException.class).hasMessageContaining("bad.csv:3:").hasMessageContaining("marker id");
         Path h = dir.resolve("h.csv");
         Files.writeString(h, "frame,time,tracked\n");
-        assertThatThrownBy(() -> PoseCsv.read(h)).isInstanceOf(InputFileException.class)
+        assertThatThrownBy(() -> PoseCsv.read(h)).isInstanceOf(InputException.class)
                 .hasMessageContaining("h.csv:1:1: the header must be");
     }
 }

@@ -1,4 +1,4 @@
-package org.indoorar.tracking.io;
+package org.indoorar.common.pose;
 
 import java.io.BufferedWriter;
 import java.io.IOException;
@@ -7,7 +7,6 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.indoorar.common.io.AtomicFiles;
-import org.indoorar.tracking.TrackedPose;
 
 /**
  * Writes a pose CSV ({@link PoseCsv}) row by row while tracking runs.

@@ -1,4 +1,4 @@
-package org.indoorar.config.geom;
+package org.indoorar.common.geom;
 
 import org.joml.Vector3d;
 import org.joml.Vector3dc;
@@ -41,6 +41,11 @@ public record Vec3(double x, double y, double z) {
         } catch (NumberFormatException e) {
             throw new IllegalArgumentException("not a number in '" + text + "'");
         }
+    }
+
+    /** {x, y, z}. */
+    public double[] toArray() {
+        return new double[] {x, y, z};
     }
 
     public Vector3d toJoml() {
