@@ -112,4 +112,22 @@ class PoseCsvTest {
         assertThatThrownBy(() -> PoseCsv.read(h)).isInstanceOf(InputException.class)
                 .hasMessageContaining("h.csv:1:1: the header must be");
     }
+
+    /** The contract: readers ignore unknown trailing columns (track appends err_mm). gis's reader refused them. */
+    @Test
+    void trailingColumnsAreIgnored() throws Exception {
+        Path f = dir.resolve("err.csv");
+        Files.writeString(f, PoseCsv.HEADER + ",err_mm,note\n"
+                + "0,0,1,300000.5,5039511.25,30,1,0,0,0,4;7,3.2,first\n"
+                + "1,33,0,,,,,,,,,\n");
+        List<TrackedPose> t = PoseCsv.read(f);
+        assertThat(t).hasSize(2);
+        assertThat(t.get(0).pose().position().x()).isEqualTo(300000.5);
+        assertThat(t.get(0).markers()).containsExactly(4, 7);
+        assertThat(t.get(1).tracked()).isFalse();
+        // a header that only starts like the contract's is still refused
+        Files.writeString(f, PoseCsv.HEADER + "x\n");
+        assertThatThrownBy(() -> PoseCsv.read(f)).isInstanceOf(InputException.class)
+                .hasMessageContaining("err.csv:1:1: the header must be");
+    }
 }

@@ -133,7 +133,9 @@ public final class TrackLayers {
                 throw new GisDataException(where + String.format(Locale.ROOT,
                         "the quaternion (qw, qx, qy, qz) must have norm 1, it has %.9f", norm));
             }
-            q = new Quat(q.w() / norm, q.x() / norm, q.y() / norm, q.z() / norm);
+            if (Math.abs(norm - 1) > 1e-12) { // a layer written by this class reads back bit for bit
+                q = new Quat(q.w() / norm, q.x() / norm, q.y() / norm, q.z() / norm);
+            }
             Vec3 centre = new Vec3(c.x, c.y, Double.isNaN(c.getZ()) ? 0 : c.getZ());
             out.add(new TrackedPose(frame, time, true, new Pose(centre, q), markers));
         }
