@@ -5,27 +5,32 @@ import java.nio.file.Path;
 import java.util.Optional;
 import org.indoorar.tracking.OpenCvNatives;
 import org.opencv.core.Mat;
-import org.opencv.videoio.VideoCapture;
-import org.opencv.videoio.Videoio;
+import org.opencv.core.MatOfByte;
+import org.opencv.imgcodecs.Imgcodecs;
 
 /**
- * A recorded video file read with OpenCV's own MJPEG AVI reader (the bundled OpenCV has no
- * FFmpeg, so recordings are Motion-JPEG in an AVI container; {@link MjpegAviWriter} writes them).
+ * A recorded Motion-JPEG AVI (the bundled OpenCV has no FFmpeg, so recordings are Motion-JPEG in
+ * an AVI container; {@link MjpegAviWriter} writes them).
  *
- * <p>Frame i gets the timestamp {@code round(i * 1000 / fps)} ms, fps being the file's nominal
- * rate. The end of the file is a clean end. A file that is not a readable video, or that ends
- * before the number of frames its header announces (a truncated copy), or whose frame cannot be
- * decoded, is a {@link VideoException} naming the file and the frame.
+ * <p>The container is read by {@link MjpegAviReader} (plain Java, every length checked) and each
+ * frame's JPEG decoded by OpenCV's {@code imdecode} with the flags OpenCV's own MJPEG reader uses,
+ * so the pixels are those {@code VideoCapture} gave. Frame i gets the timestamp
+ * {@code round(i * 1000 / fps)} ms, fps being the file's nominal rate. The end of the index is a
+ * clean end. A file that is not a readable video, that has no index (a truncated copy), whose
+ * structure is damaged, or whose frame is not a JPEG or cannot be decoded, is a
+ * {@link VideoException} naming the file, the frame and the byte offset. A dropped frame (a
+ * zero-length chunk) shows the previous frame again, as players and OpenCV do.
  */
 public final class VideoFileSource implements VideoSource {
 
+    /** {@code IMREAD_ANYDEPTH | IMREAD_COLOR | IMREAD_IGNORE_ORIENTATION}, as OpenCV's MJPEG reader. */
+    private static final int DECODE_FLAGS = Imgcodecs.IMREAD_ANYDEPTH | Imgcodecs.IMREAD_COLOR
+            | Imgcodecs.IMREAD_IGNORE_ORIENTATION;
+
     private final Path file;
-    private VideoCapture capture;
-    private int width;
-    private int height;
-    private double fps;
-    private int frameCount;
+    private volatile MjpegAviReader reader;
     private int nextIndex;
+    private byte[] previousJpeg;
     private volatile boolean closed;
 
     public VideoFileSource(Path file) {
@@ -38,81 +43,84 @@ public final class VideoFileSource implements VideoSource {
         if (!Files.isRegularFile(file)) {
             throw new VideoException(file + ": no such video file");
         }
-        VideoCapture c = new VideoCapture(file.toString(), Videoio.CAP_OPENCV_MJPEG);
-        if (!c.isOpened()) {
-            c.release();
-            throw new VideoException(file + ": not a readable MJPEG AVI video (corrupt, truncated, or another codec:"
-                    + " the bundled OpenCV reads only Motion-JPEG AVI; convert other videos, e.g. to an image folder)");
-        }
-        width = (int) Math.round(c.get(Videoio.CAP_PROP_FRAME_WIDTH));
-        height = (int) Math.round(c.get(Videoio.CAP_PROP_FRAME_HEIGHT));
-        fps = c.get(Videoio.CAP_PROP_FPS);
-        frameCount = (int) Math.round(c.get(Videoio.CAP_PROP_FRAME_COUNT));
-        if (width <= 0 || height <= 0) {
-            c.release();
-            throw new VideoException(file + ": the video header gives no frame size");
-        }
-        if (!(fps > 0) || !Double.isFinite(fps)) {
-            c.release();
-            throw new VideoException(file + ": the video header gives no frame rate");
-        }
-        capture = c;
+        reader = MjpegAviReader.open(file);
         nextIndex = 0;
+        previousJpeg = null;
     }
 
     @Override
     public Optional<Frame> next() {
-        if (capture == null) {
+        if (reader == null) {
             throw new IllegalStateException(file + " is not open");
         }
-        if (closed) {
+        if (closed || nextIndex >= reader.frameCount()) {
             return Optional.empty();
         }
-        Mat m = new Mat();
-        boolean ok;
-        synchronized (this) {
-            ok = !closed && capture.read(m);
-        }
-        if (!ok || m.empty()) {
-            m.release();
+        int index = nextIndex;
+        byte[] jpeg;
+        try {
+            jpeg = reader.frame(index);
+        } catch (VideoException e) {
             if (closed) {
-                return Optional.empty();
+                return Optional.empty(); // closed from another thread while reading
             }
-            if (frameCount > 0 && nextIndex < frameCount) {
-                throw new VideoException(file + ": frame " + nextIndex + " cannot be read, but the header announces "
-                        + frameCount + " frames (the file is truncated or corrupt)");
-            }
-            return Optional.empty();
+            throw e;
         }
-        if (m.cols() != width || m.rows() != height) {
+        if (jpeg.length == 0) {
+            if (previousJpeg == null) {
+                throw reader.undecodable(index, null);
+            }
+            jpeg = previousJpeg;
+        }
+        Mat m;
+        try {
+            m = decode(jpeg);
+        } catch (RuntimeException e) { // OpenCV refuses the image's header (CvException)
+            throw reader.undecodable(index, e);
+        }
+        if (m.empty()) {
+            m.release();
+            throw reader.undecodable(index, null);
+        }
+        if (m.cols() != reader.width() || m.rows() != reader.height()) {
             int w = m.cols();
             int h = m.rows();
             m.release();
-            throw new VideoException(file + ": frame " + nextIndex + " is " + w + "x" + h + " but the header says "
-                    + width + "x" + height + " (corrupt file)");
+            throw new VideoException(file, reader.frameOffset(index), "frame " + index + " is " + w + "x" + h
+                    + " but the header says " + reader.width() + "x" + reader.height() + " (corrupt file)");
         }
-        int index = nextIndex++;
-        return Optional.of(new Frame(index, Math.round(index * 1000.0 / fps), m));
+        previousJpeg = jpeg;
+        nextIndex++;
+        return Optional.of(new Frame(index, Math.round(index * 1000.0 / reader.fps()), m));
     }
 
-    /** The number of frames the header announces (0 when it does not say); valid after open. */
+    private static Mat decode(byte[] jpeg) {
+        MatOfByte bytes = new MatOfByte(jpeg);
+        try {
+            return Imgcodecs.imdecode(bytes, DECODE_FLAGS);
+        } finally {
+            bytes.release();
+        }
+    }
+
+    /** The number of frames in the file's index; valid after open. */
     public int frameCount() {
-        return frameCount;
+        return reader == null ? 0 : reader.frameCount();
     }
 
     @Override
     public int width() {
-        return width;
+        return reader == null ? 0 : reader.width();
     }
 
     @Override
     public int height() {
-        return height;
+        return reader == null ? 0 : reader.height();
     }
 
     @Override
     public double fps() {
-        return fps;
+        return reader == null ? 0 : reader.fps();
     }
 
     @Override
@@ -123,10 +131,9 @@ public final class VideoFileSource implements VideoSource {
     @Override
     public void close() {
         closed = true;
-        synchronized (this) {
-            if (capture != null) {
-                capture.release();
-            }
+        MjpegAviReader r = reader;
+        if (r != null) {
+            r.close();
         }
     }
 }
