@@ -29,7 +29,8 @@ import org.slf4j.LoggerFactory;
  * The listener is called on the tracker thread and must return quickly: hand the result to your own
  * thread (jME's {@code enqueue}, Swing's {@code invokeLater}); results are immutable records, safe to
  * pass on. {@link #latest()} may be read from any thread. {@link #stop()} may be called from any
- * thread; it closes the source (which unblocks a waiting read) and joins the threads.
+ * thread; it ends a recording before its next frame, closes a live source (which unblocks a waiting
+ * read) and waits for the run to end ({@link #requestStop()} does not wait). {@link #run()} makes the calling thread the tracker thread.
  *
  * <p>Errors: an exception from the source or the tracker ends the run; it is passed to
  * {@link Listener#onError} and kept in {@link #failure()}. The end of a recording is a clean end
@@ -103,12 +104,36 @@ public final class TrackingEngine implements AutoCloseable {
         }
         tracker = new Thread(mode == Mode.EVERY_FRAME ? this::runEveryFrame : this::runLatestFrame, "indoorar-tracker");
         tracker.setDaemon(true);
+        startCapture();
+        tracker.start();
+    }
+
+    /**
+     * Runs on the calling thread until the run ends (the source's end, {@link #stop()} from another
+     * thread, or an error): it is the tracker thread, and the listener is called on it; a
+     * {@link Mode#LATEST_FRAME} run still captures on its own thread. The source must be open already.
+     */
+    public void run() {
+        synchronized (this) {
+            if (tracker != null) {
+                throw new IllegalStateException("the engine was already started");
+            }
+            tracker = Thread.currentThread();
+            startCapture();
+        }
+        if (mode == Mode.EVERY_FRAME) {
+            runEveryFrame();
+        } else {
+            runLatestFrame();
+        }
+    }
+
+    private void startCapture() {
         if (mode == Mode.LATEST_FRAME) {
             capture = new Thread(this::runCapture, "indoorar-capture");
             capture.setDaemon(true);
             capture.start();
         }
-        tracker.start();
     }
 
     /** The newest result, or null before the first. */
@@ -136,15 +161,37 @@ public final class TrackingEngine implements AutoCloseable {
         return ended.await(timeout.toMillis(), TimeUnit.MILLISECONDS);
     }
 
-    /** Stops the run and waits for the threads to finish; idempotent. */
-    public void stop() {
+    /**
+     * Asks the run to end and returns at once (safe from any thread, the listener's included); the
+     * listener's {@link Listener#onEnd} follows on the tracker thread. A recording
+     * ({@link Mode#EVERY_FRAME}) stops before its next frame is read; a live source is closed at
+     * once, which unblocks a waiting read.
+     */
+    public void requestStop() {
         stopping = true;
-        source.close();
+        if (mode == Mode.LATEST_FRAME) {
+            source.close();
+        }
         synchronized (signal) {
             signal.notifyAll();
         }
+    }
+
+    /** Stops the run and waits (up to 10 s) for it to end; idempotent. */
+    public void stop() {
+        requestStop();
         join(capture);
-        join(tracker);
+        Thread t;
+        synchronized (this) {
+            t = tracker;
+        }
+        if (t != null && t != Thread.currentThread()) {
+            try {
+                ended.await(10, TimeUnit.SECONDS);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }
     }
 
     @Override

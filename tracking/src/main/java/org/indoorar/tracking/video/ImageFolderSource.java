@@ -150,6 +150,7 @@ public final class ImageFolderSource implements VideoSource {
     }
 
     /** Number of images in the folder; valid after open. */
+    @Override
     public int frameCount() {
         return files == null ? 0 : files.size();
     }

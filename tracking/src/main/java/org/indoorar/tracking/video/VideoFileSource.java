@@ -104,6 +104,7 @@ public final class VideoFileSource implements VideoSource {
     }
 
     /** The number of frames in the file's index; valid after open. */
+    @Override
     public int frameCount() {
         return reader == null ? 0 : reader.frameCount();
     }

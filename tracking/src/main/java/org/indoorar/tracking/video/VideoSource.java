@@ -38,6 +38,14 @@ public interface VideoSource extends AutoCloseable {
     /** Nominal frames per second (of the recording, or what the camera reports); valid after open. */
     double fps();
 
+    /**
+     * The number of frames the source announces (a recording's index, a folder's images), or -1
+     * when it does not (a live camera); valid after {@link #open()}.
+     */
+    default int frameCount() {
+        return -1;
+    }
+
     /** A short human description for messages: the file, folder or camera index. */
     String describe();
 

@@ -2,42 +2,36 @@ package org.indoorar.app.cli.track;
 
 import java.io.IOException;
 import java.io.PrintWriter;
-import java.nio.file.Files;
+import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.time.Duration;
-import java.util.HashMap;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 import java.util.concurrent.Callable;
-import java.util.concurrent.atomic.AtomicLong;
+import org.indoorar.app.cli.ExitCodes;
+import org.indoorar.app.cli.Progress;
 import org.indoorar.app.cli.UserError;
-import org.indoorar.app.cli.library.Libraries;
 import org.indoorar.app.cli.video.VideoCli;
-import org.indoorar.config.library.MarkerEntry;
-import org.indoorar.config.library.MarkerLibrary;
-import org.indoorar.tracking.camera.CameraIntrinsics;
-import org.indoorar.tracking.camera.IntrinsicsFiles;
-import org.indoorar.tracking.engine.FrameResult;
-import org.indoorar.tracking.engine.PreviewPainter;
-import org.indoorar.tracking.engine.TrackingEngine;
-import org.indoorar.tracking.engine.TrackingPipeline;
 import org.indoorar.common.error.InputException;
-import org.indoorar.common.pose.PoseCsvWriter;
+import org.indoorar.common.pose.TrackedPose;
+import org.indoorar.gis.crs.Crs;
+import org.indoorar.gis.track.TrackLayers;
+import org.indoorar.tracking.engine.TrackingPipeline;
+import org.indoorar.tracking.session.PoseRecorder;
+import org.indoorar.tracking.session.SessionEnd;
+import org.indoorar.tracking.session.SessionInfo;
+import org.indoorar.tracking.session.SessionListener;
+import org.indoorar.tracking.session.SessionOptions;
+import org.indoorar.tracking.session.SessionProgress;
+import org.indoorar.tracking.session.SessionSource;
+import org.indoorar.tracking.session.TrackingSession;
 import org.indoorar.tracking.video.CameraSource;
-import org.indoorar.tracking.video.Frame;
-import org.indoorar.tracking.video.ImageFolderSource;
-import org.indoorar.tracking.video.MjpegAviWriter;
-import org.indoorar.tracking.video.VideoException;
-import org.indoorar.tracking.video.VideoFileSource;
-import org.indoorar.tracking.video.VideoSource;
-import org.opencv.core.Mat;
-import org.opencv.imgproc.Imgproc;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
-
 /** {@code indoorar track}: the user's pose in the world for every frame of a video, an image folder or a camera. */
 @Command(name = "track", mixinStandardHelpOptions = true,
         description = {"Track markers in a recording, image folder or live camera: the pose in the world per frame.",
@@ -46,8 +40,12 @@ import picocli.CommandLine.Spec;
                         + "The CSV's columns, one row per frame (untracked frames have tracked=0 and empty "
                         + "fields):",
                 "  frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers",
-                "With --preview, also a video with the detected corners, the markers' axes and the pose drawn. A "
-                        + "live camera runs until Ctrl-C (or --max-frames).",
+                "With --preview, also a video with the detected corners, the markers' axes and the pose drawn.",
+                "",
+                "The outputs are written when the run ends: at the end of the recording or after --max-frames. "
+                        + "An interrupted run (Ctrl-C, SIGTERM) writes nothing and leaves existing files as they "
+                        + "were, unless --keep-on-interrupt is given: then it stops and writes what was tracked "
+                        + "(how a live camera, which runs until stopped, is recorded).",
                 "",
                 "Example:",
                 "  indoorar track --library walk-markers.xml --camera walk-camera.yml \\",
@@ -80,7 +78,7 @@ public final class TrackCommand implements Callable<Integer> {
     Path camera;
 
     @Option(names = "--out", paramLabel = "FILE", description = "Pose CSV to write, or a GIS track point layer when the name"
-            + " ends in .gpkg or .geojson (written whole at the end;"
+            + " ends in .gpkg or .geojson (written whole at the end of a run that is not interrupted;"
             + " an existing file is replaced only then)")
     Path out;
 
@@ -108,8 +106,18 @@ public final class TrackCommand implements Callable<Integer> {
     @Option(names = "--max-frames", paramLabel = "N", description = "Stop after N frames")
     Long maxFrames;
 
+    @Option(names = "--keep-on-interrupt", description = "On Ctrl-C or SIGTERM, stop and write what was tracked"
+            + " (without it, an interrupted run writes nothing and leaves existing files as they were)")
+    boolean keepOnInterrupt;
+
+    /** The exit code of an interrupted run, as shells report Ctrl-C (128 + SIGINT). */
+    static final int INTERRUPTED = 130;
+
+    /** How long a shutdown (Ctrl-C, SIGTERM) waits for the session to discard or write its outputs. */
+    static final Duration SHUTDOWN_WAIT = Duration.ofSeconds(10);
+
     @Override
-    public Integer call() throws Exception {
+    public Integer call() {
         if (!(fps > 0) || fps > 1000) {
             throw new UserError("--fps must be a positive frame rate, got " + fps);
         }
@@ -125,116 +133,116 @@ public final class TrackCommand implements Callable<Integer> {
         if (preview != null && !VideoCli.isAvi(preview)) {
             throw new UserError("--preview " + preview + ": the preview is an MJPEG AVI: give a name ending in .avi");
         }
-        MarkerLibrary lib = Libraries.load(library);
-        if (scale != null) {
-            lib = lib.withTrackingScale(scale);
-        }
-        CameraIntrinsics read;
-        read = IntrinsicsFiles.read(camera);
-        for (Path p : new Path[] {out, preview}) {
-            if (p != null && p.toAbsolutePath().getParent() != null && !Files.isDirectory(p.toAbsolutePath().getParent())) {
-                throw new UserError(p + ": the folder does not exist");
-            }
-            if (p != null && Files.isDirectory(p)) {
-                throw new UserError(p + ": is a folder; name the file to write");
-            }
-        }
-
-        if (out == null && preview == null) {
-            spec.commandLine().getErr().println("note: no --out or --preview given: the poses are not saved,"
-                    + " only counted");
-        }
-        boolean live = input.cameraIndex != null;
-        VideoSource source = openSource();
-        CameraIntrinsics k;
-        try {
-            k = read.forFrameSize(source.width(), source.height(), source.describe());
-        } catch (IllegalArgumentException e) {
-            source.close();
-            throw new UserError(camera + ": " + e.getMessage());
-        }
         PrintWriter err = spec.commandLine().getErr();
         PrintWriter o = spec.commandLine().getOut();
-        int total = frameCount(source);
-
-        TrackingPipeline.Settings settings = TrackingPipeline.Settings.DEFAULT.withSmoothing(!noSmoothing)
-                .withLostAfterMs(lostAfterMs);
-        TrackingPipeline pipeline = new TrackingPipeline(lib, k, settings);
-        PoseCsvWriter csv = null;
-        MjpegAviWriter previewWriter = null;
-        try {
-            csv = out == null || isTrackLayer(out) ? null : new PoseCsvWriter(out);
-            double previewFps = source.fps() > 0 ? source.fps() : fps;
-            previewWriter = preview == null ? null : new MjpegAviWriter(preview, k.width(), k.height(), previewFps);
-        } catch (IOException | VideoException e) {
-            if (csv != null) {
-                csv.abort();
-            }
-            source.close();
-            pipeline.close();
-            throw new UserError((csv == null ? out : preview) + ": cannot write: " + UserError.reason(e), e);
+        if (out == null && preview == null) {
+            err.println("note: no --out or --preview given: the poses are not saved, only counted");
         }
-        Map<Integer, Double> sides = new HashMap<>();
-        for (MarkerEntry m : lib.markers()) {
-            sides.put(m.markerId(), m.sideMetres());
-        }
-        PreviewPainter painter = new PreviewPainter(k, sides);
-        long limit = maxFrames == null ? Long.MAX_VALUE : maxFrames;
-        Listener listener = new Listener(csv, previewWriter, painter, err, total,
-                out != null && isTrackLayer(out), limit);
-        TrackingEngine engine = new TrackingEngine(source, pipeline,
-                live ? TrackingEngine.Mode.LATEST_FRAME : TrackingEngine.Mode.EVERY_FRAME, listener);
-        Thread hook = new Thread(engine::stop, "indoorar-track-stop");
-        Runtime.getRuntime().addShutdownHook(hook);
-        engine.start();
-        while (!engine.awaitEnd(Duration.ofMillis(50))) {
-            if (listener.frames.get() >= limit) {
-                engine.stop(); // the listener takes no frame past the limit meanwhile
-            }
-        }
-        try {
-            Runtime.getRuntime().removeShutdownHook(hook);
-        } catch (IllegalStateException shuttingDown) {
-            // the JVM is exiting (Ctrl-C): finish the files anyway
-        }
-        listener.progress.done();
-        if (engine.failure().isPresent()) {
-            if (csv != null) {
-                csv.abort();
-            }
-            if (previewWriter != null) {
-                previewWriter.abort();
-            }
-            Exception f = engine.failure().get();
-            if (f instanceof VideoException || f instanceof IllegalArgumentException) {
-                throw new UserError(f.getMessage(), f);
-            }
-            throw f;
-        }
-        if (previewWriter != null) {
-            previewWriter.close();
-        }
-        if (csv != null) {
-            try {
-                csv.close();
-            } catch (IOException e) {
-                throw new UserError(out + ": cannot write: " + UserError.reason(e), e);
-            }
-        }
-        if (listener.layerRows != null) {
-            writeTrackLayer(listener.layerRows, lib.crs());
-        }
-        o.printf(Locale.ROOT, "%d frames, %d tracked (%.0f%%), %d dropped; %.1f ms a frame on average%n",
-                listener.frames.get(), listener.tracked.get(),
-                100.0 * listener.tracked.get() / Math.max(1, listener.frames.get()), engine.droppedFrames(),
-                listener.sumMs / Math.max(1, listener.frames.get()));
+        SessionOptions.Builder b = SessionOptions.builder().source(source()).library(library).trackingScale(scale)
+                .intrinsics(camera).maxFrames(maxFrames == null ? 0 : maxFrames)
+                .pipeline(TrackingPipeline.Settings.DEFAULT.withSmoothing(!noSmoothing).withLostAfterMs(lostAfterMs));
         if (out != null) {
-            o.println("wrote " + out);
+            if (isTrackLayer(out)) {
+                b.recorder(new TrackLayerRecorder(out));
+            } else {
+                b.poseCsv(out);
+            }
         }
         if (preview != null) {
-            o.println("wrote " + preview);
+            b.preview(preview, fps);
         }
-        return 0;
+        ProgressLines lines = new ProgressLines(new Progress(err));
+        TrackingSession session = new TrackingSession(b.build(), lines);
+        // Ctrl-C or SIGTERM: the JVM runs its shutdown hooks while this thread still tracks; the hook
+        // ends the session and waits until its outputs are discarded (or, asked for, written)
+        Thread hook = new Thread(() -> interrupted(session), "indoorar-track-interrupt");
+        Runtime.getRuntime().addShutdownHook(hook);
+        SessionEnd end;
+        try {
+            end = session.run();
+        } finally {
+            try {
+                Runtime.getRuntime().removeShutdownHook(hook);
+            } catch (IllegalStateException shuttingDown) {
+                // the JVM is exiting: the hook has ended the session
+            }
+            lines.progress.done();
+        }
+        switch (end.outcome()) {
+            case FAILED -> throw failure(end.failure());
+            case ABORTED -> {
+                // only a shutdown aborts (the JVM's exit status is then the signal's anyway)
+                err.println("interrupted: nothing written; existing files are as they were");
+                return INTERRUPTED;
+            }
+            default -> {
+                // FINISHED, or STOPPED by --keep-on-interrupt
+            }
+        }
+        o.printf(Locale.ROOT, "%d frames, %d tracked (%.0f%%), %d dropped; %.1f ms a frame on average%n",
+                end.frames(), end.tracked(), 100.0 * end.tracked() / Math.max(1, end.frames()), end.dropped(),
+                end.meanMs());
+        if (end.outcome() == SessionEnd.Outcome.STOPPED) {
+            o.println("stopped (--keep-on-interrupt): the outputs hold the frames tracked so far");
+        }
+        for (Path p : end.written()) {
+            o.println("wrote " + p);
+        }
+        return ExitCodes.OK;
+    }
+
+    /** The shutdown hook's part: end the run as the user asked, and wait for its files. */
+    private void interrupted(TrackingSession session) {
+        if (keepOnInterrupt) {
+            session.stop();
+        } else {
+            session.abort();
+        }
+        try {
+            session.awaitEnd(SHUTDOWN_WAIT);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /**
+     * What ended a failed run, for the exit code: bad input (a corrupt video, a file that cannot be
+     * written) is an {@link InputException} already; a frame of another size than the intrinsics,
+     * or a write that failed (a full disk), is the user's too; anything else is a bug.
+     */
+    private static RuntimeException failure(Exception f) {
+        if (f instanceof InputException ie) {
+            return ie;
+        }
+        if (f instanceof IllegalArgumentException || f instanceof UncheckedIOException) {
+            return new UserError(f.getMessage(), f);
+        }
+        if (f instanceof RuntimeException re) {
+            return re;
+        }
+        return new IllegalStateException(f);
+    }
+
+    private SessionSource source() {
+        if (input.video != null) {
+            return new SessionSource.VideoFile(input.video);
+        }
+        if (input.images != null) {
+            return new SessionSource.ImageFolder(input.images, fps);
+        }
+        if (input.cameraIndex < 0) {
+            throw new UserError("--camera-index must be 0 or more, got " + input.cameraIndex);
+        }
+        CameraSource.Settings cs = CameraSource.Settings.of(input.cameraIndex);
+        if (size != null) {
+            String[] p = size.toLowerCase(Locale.ROOT).split("x");
+            try {
+                cs = cs.withResolution(Integer.parseInt(p[0].trim()), Integer.parseInt(p[1].trim()));
+            } catch (RuntimeException e) {
+                throw new UserError("--size: \"" + size + "\" is not WIDTHxHEIGHT, e.g. 1280x720");
+            }
+        }
+        return new SessionSource.Camera(cs);
     }
 
     /**
@@ -242,7 +250,7 @@ public final class TrackCommand implements Callable<Integer> {
      * and spaces over what is left of a longer previous line ("HOLDING" after "TRACKING").
      */
     static String progressLine(String text, int previousLength) {
-        return org.indoorar.app.cli.Progress.overwriting(text, previousLength);
+        return Progress.overwriting(text, previousLength);
     }
 
     /** Whether {@code file} names a GIS track point layer rather than a pose CSV. */
@@ -251,135 +259,71 @@ public final class TrackCommand implements Callable<Integer> {
         return n.endsWith(".gpkg") || n.endsWith(".geojson");
     }
 
-    /** Writes the tracked rows as a GIS point layer (time, heading, tracked or lost, markers) in the library's CRS. */
-    private void writeTrackLayer(java.util.List<org.indoorar.common.pose.TrackedPose> rows, String crs) {
-        try {
-            org.indoorar.gis.track.TrackLayers.write(rows, org.indoorar.gis.crs.Crs.parse(crs), out);
-        } catch (IOException | RuntimeException e) {
-            throw new UserError(out + ": cannot write the track layer: " + UserError.reason(e), e);
-        }
-    }
+    /** The session's progress as lines on stderr ("frame 12/150  tracked 9  TRACKING"). */
+    private static final class ProgressLines implements SessionListener {
+        final Progress progress;
 
-    private VideoSource openSource() {
-        VideoSource s;
-        if (input.video != null) {
-            if (!Files.isRegularFile(input.video)) {
-                throw new UserError(input.video + ": no such video file");
-            }
-            s = new VideoFileSource(input.video);
-        } else if (input.images != null) {
-            if (!Files.isDirectory(input.images)) {
-                throw new UserError(input.images + ": no such folder");
-            }
-            s = new ImageFolderSource(input.images, fps);
-        } else {
-            if (input.cameraIndex < 0) {
-                throw new UserError("--camera-index must be 0 or more, got " + input.cameraIndex);
-            }
-            CameraSource.Settings cs = CameraSource.Settings.of(input.cameraIndex);
-            if (size != null) {
-                String[] p = size.toLowerCase(Locale.ROOT).split("x");
-                try {
-                    cs = cs.withResolution(Integer.parseInt(p[0].trim()), Integer.parseInt(p[1].trim()));
-                } catch (RuntimeException e) {
-                    throw new UserError("--size: \"" + size + "\" is not WIDTHxHEIGHT, e.g. 1280x720");
-                }
-            }
-            s = new CameraSource(cs);
-        }
-        try {
-            s.open();
-        } catch (VideoException e) {
-            s.close();
-            throw new UserError(e.getMessage(), e);
-        }
-        return s;
-    }
-
-    private static int frameCount(VideoSource s) {
-        if (s instanceof VideoFileSource v) {
-            return v.frameCount();
-        }
-        if (s instanceof ImageFolderSource f) {
-            return f.frameCount();
-        }
-        return -1;
-    }
-
-    /** Writes rows and preview frames on the tracker thread, and shows progress. */
-    private static final class Listener implements TrackingEngine.Listener {
-        private final PoseCsvWriter csv;
-        private final MjpegAviWriter preview;
-        private final PreviewPainter painter;
-        private final PrintWriter err;
-        private final int total;
-        final AtomicLong frames = new AtomicLong();
-        final AtomicLong tracked = new AtomicLong();
-        volatile double sumMs;
-        private long lastProgress;
-        final org.indoorar.app.cli.Progress progress;
-
-        /** The rows, kept for a track layer written at the end; null when writing a CSV. */
-        final java.util.List<org.indoorar.common.pose.TrackedPose> layerRows;
-
-        /** Frames to take (--max-frames): the engine may track one or two more before it stops. */
-        private final long limit;
-
-        Listener(PoseCsvWriter csv, MjpegAviWriter preview, PreviewPainter painter, PrintWriter err, int total,
-                 boolean keepRows, long limit) {
-            this.limit = limit;
-            this.layerRows = keepRows ? java.util.Collections.synchronizedList(new java.util.ArrayList<>()) : null;
-            this.csv = csv;
-            this.preview = preview;
-            this.painter = painter;
-            this.err = err;
-            this.progress = new org.indoorar.app.cli.Progress(err);
-            this.total = total;
+        ProgressLines(Progress progress) {
+            this.progress = progress;
         }
 
         @Override
-        public void onResult(FrameResult r) {
-            if (frames.get() >= limit) {
-                return;
-            }
-            if (csv != null) {
-                csv.write(r.pose());
-            }
-            if (layerRows != null) {
-                layerRows.add(r.pose());
-            }
-            long n = frames.incrementAndGet();
-            if (r.pose().tracked()) {
-                tracked.incrementAndGet();
-            }
-            sumMs += r.times().totalMs();
-            long now = System.nanoTime();
-            if (now - lastProgress > 500_000_000L || n == total || n == limit) {
-                lastProgress = now;
-                String line = String.format(Locale.ROOT, "frame %d%s  tracked %d  %s", n, total > 0 ? "/" + total : "",
-                        tracked.get(), r.state());
-                progress.update(line);
+        public void onProgress(SessionProgress p) {
+            progress.update(String.format(Locale.ROOT, "frame %d%s  tracked %d  %s", p.frames(),
+                    p.total() > 0 ? "/" + p.total() : "", p.tracked(), p.state()));
+        }
+    }
+
+    /**
+     * The GIS track point layer (time, heading, tracked or lost, markers, in the library's CRS) as a
+     * session output: the rows are kept and the layer written whole when the run is kept (gis writes
+     * it through a temporary file); an aborted run writes nothing.
+     */
+    static final class TrackLayerRecorder implements PoseRecorder {
+        private final Path target;
+        private final List<TrackedPose> rows = new ArrayList<>();
+        private Crs crs;
+
+        TrackLayerRecorder(Path target) {
+            this.target = target;
+        }
+
+        @Override
+        public Path target() {
+            return target;
+        }
+
+        @Override
+        public String role() {
+            return "the track layer";
+        }
+
+        @Override
+        public void open(SessionInfo info) {
+            try {
+                crs = Crs.parse(info.library().crs());
+            } catch (RuntimeException e) {
+                throw new UserError(target + ": cannot write the track layer: " + UserError.reason(e), e);
             }
         }
 
         @Override
-        public void onFrame(Frame frame, FrameResult r) {
-            if (frames.get() >= limit) {
-                return;
+        public void write(TrackedPose pose) {
+            rows.add(pose);
+        }
+
+        @Override
+        public void commit() {
+            try {
+                TrackLayers.write(rows, crs, target);
+            } catch (IOException | RuntimeException e) {
+                throw new UserError(target + ": cannot write the track layer: " + UserError.reason(e), e);
             }
-            if (preview != null) {
-                Mat img = frame.image();
-                Mat bgr = new Mat();
-                if (img.channels() == 1) {
-                    Imgproc.cvtColor(img, bgr, Imgproc.COLOR_GRAY2BGR);
-                } else {
-                    img.copyTo(bgr);
-                }
-                painter.paint(bgr, r);
-                preview.write(bgr);
-                bgr.release();
-            }
-            onResult(r);
+        }
+
+        @Override
+        public void abort() {
+            rows.clear();
         }
     }
 }
