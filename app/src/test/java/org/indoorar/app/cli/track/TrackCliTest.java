@@ -174,6 +174,91 @@ class TrackCliTest {
         assertThat(r.err()).contains("no --out or --preview given: the poses are not saved");
     }
 
+    /** No temporary file of the atomic writers is left in {@code folder}. */
+    static void assertNoTemporaryFiles(Path folder) throws Exception {
+        try (java.util.stream.Stream<Path> s = Files.list(folder)) {
+            assertThat(s.map(p -> p.getFileName().toString()).filter(n -> n.contains(".part")).toList()).isEmpty();
+        }
+    }
+
+    @Test
+    void anOutputThatIsAnInputIsRefusedBeforeAnythingIsWritten() throws Exception {
+        byte[] video = Files.readAllBytes(avi);
+        byte[] library = Files.readAllBytes(lib);
+        byte[] cam = Files.readAllBytes(camera);
+        Files.createDirectories(dir.resolve("sub"));
+        String[][] cases = {
+                {"--out", avi.toString(), "the pose CSV would overwrite the input video"},
+                {"--preview", avi.toString(), "the preview video would overwrite the input video"},
+                {"--out", dir.resolve("sub/../still.avi").toString(), "the pose CSV would overwrite the input video"},
+                {"--out", lib.toString(), "the pose CSV would overwrite the marker library"},
+                {"--out", camera.toString(), "the pose CSV would overwrite the camera intrinsics"},
+                {"--out", Files.createSymbolicLink(dir.resolve("link.csv"), avi).toString(),
+                        "the pose CSV would overwrite the input video"},
+        };
+        for (String[] c : cases) {
+            CliRun r = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                    avi.toString(), c[0], c[1]);
+            assertThat(r.exitCode()).as(String.join(" ", c) + ": " + r.err()).isEqualTo(2);
+            assertThat(r.err()).contains(c[1]).contains(c[2]).doesNotContain("internal error");
+        }
+        assertThat(Files.readAllBytes(avi)).isEqualTo(video);
+        assertThat(Files.readAllBytes(lib)).isEqualTo(library);
+        assertThat(Files.readAllBytes(camera)).isEqualTo(cam);
+        assertNoTemporaryFiles(dir);
+    }
+
+    @Test
+    void aCorruptVideoIsBadInputNamingTheFileAndTheByteOffset() throws Exception {
+        byte[] b = Files.readAllBytes(avi);
+        int chunk = -1;
+        for (int i = 0; i + 4 <= b.length && chunk < 0; i++) {
+            if (b[i] == '0' && b[i + 1] == '0' && b[i + 2] == 'd' && b[i + 3] == 'c') {
+                chunk = i;
+            }
+        }
+        java.nio.ByteBuffer.wrap(b).order(java.nio.ByteOrder.LITTLE_ENDIAN).putInt(chunk + 4, 0x7ffffff0);
+        Path bad = dir.resolve("bad.avi");
+        Files.write(bad, b);
+        Path csv = dir.resolve("keep.csv");
+        Files.writeString(csv, PoseCsv.HEADER + "\n");
+        CliRun r = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                bad.toString(), "--out", csv.toString());
+        assertThat(r.exitCode()).as(r.err()).isEqualTo(2);
+        assertThat(r.err()).contains("bad.avi").contains("truncated or corrupt video").contains("at byte " + chunk)
+                .doesNotContain("internal error").doesNotContain("CvException");
+        assertThat(Files.readString(csv)).isEqualTo(PoseCsv.HEADER + "\n");
+        for (byte[] hostile : new byte[][] {new byte[0], java.util.Arrays.copyOf(b, 11)}) {
+            Files.write(bad, hostile);
+            CliRun h = CliRun.of("track", "--library", lib.toString(), "--camera", camera.toString(), "--video",
+                    bad.toString());
+            assertThat(h.exitCode()).as(h.err()).isEqualTo(2);
+            assertThat(h.err()).contains("bad.avi");
+        }
+        assertNoTemporaryFiles(dir);
+    }
+
+    /**
+     * The rows of {@code corridor-2s-10fps.poses.csv} were written by this command before it ran on
+     * the tracking session, from the same synth-video recording: they stay the same byte for byte.
+     */
+    @Test
+    void theRowsAreThoseTheCommandWroteBeforeTheSession() throws Exception {
+        Path w = dir.resolve("w.avi");
+        Path wl = dir.resolve("w-lib.xml");
+        Path wc = dir.resolve("w-cam.yml");
+        CliRun synth = CliRun.of("synth-video", "--scenario", "corridor:2", "--fps", "10", "--out", w.toString(),
+                "--library-out", wl.toString(), "--camera-out", wc.toString());
+        assertThat(synth.exitCode()).as(synth.err()).isZero();
+        Path csv = dir.resolve("w.csv");
+        CliRun r = CliRun.of("track", "--library", wl.toString(), "--camera", wc.toString(), "--video", w.toString(),
+                "--out", csv.toString());
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).contains("20 frames, 20 tracked (100%), 0 dropped").contains("wrote " + csv);
+        byte[] golden = TrackCliTest.class.getResourceAsStream("corridor-2s-10fps.poses.csv").readAllBytes();
+        assertThat(Files.readAllBytes(csv)).isEqualTo(golden);
+    }
+
     @Test
     void aShorterProgressLineBlanksTheRestOfTheLongerOne() {
         String longer = "frame 11/150  tracked 1  TRACKING";
