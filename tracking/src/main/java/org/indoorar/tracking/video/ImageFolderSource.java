@@ -11,6 +11,7 @@ import java.util.Optional;
 import java.util.Set;
 import java.util.stream.Stream;
 import org.indoorar.tracking.OpenCvNatives;
+import org.opencv.core.CvException;
 import org.opencv.core.Mat;
 import org.opencv.imgcodecs.Imgcodecs;
 
@@ -120,7 +121,13 @@ public final class ImageFolderSource implements VideoSource {
     }
 
     private static Mat read(Path file) {
-        Mat m = Imgcodecs.imread(file.toString(), Imgcodecs.IMREAD_COLOR);
+        Mat m;
+        try {
+            m = Imgcodecs.imread(file.toString(), Imgcodecs.IMREAD_COLOR);
+        } catch (CvException e) { // OpenCV refuses what the header declares (a size past its pixel limit)
+            throw new VideoException(file, -1, "not a readable image: OpenCV refuses it ("
+                    + e.getMessage().replaceAll("\\s+", " ").trim() + ")", e);
+        }
         if (m.empty()) {
             m.release();
             throw new VideoException(file + ": not a readable image (corrupt, truncated or of an unknown format)");

@@ -189,6 +189,32 @@ class VideoSourcesTest {
                 .hasMessageContaining("no images");
     }
 
+    /** A PNG whose header declares 200000 x 200000 pixels: OpenCV's assertion became exit 1. */
+    @Test
+    void anImageThatDeclaresAnAbsurdSizeIsNamed() throws Exception {
+        java.io.ByteArrayOutputStream png = new java.io.ByteArrayOutputStream();
+        png.write(new byte[] {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
+        java.nio.ByteBuffer ihdr = java.nio.ByteBuffer.allocate(13).putInt(200_000).putInt(200_000)
+                .put(new byte[] {8, 2, 0, 0, 0});
+        pngChunk(png, "IHDR", ihdr.array());
+        pngChunk(png, "IDAT", new byte[] {0x78, (byte) 0x9c, 3, 0, 0, 0, 0, 1});
+        pngChunk(png, "IEND", new byte[0]);
+        Files.write(dir.resolve("a.png"), png.toByteArray());
+        assertThatThrownBy(() -> new ImageFolderSource(dir, 30).open()).isInstanceOf(VideoException.class)
+                .hasMessageStartingWith(dir.resolve("a.png") + ": not a readable image");
+    }
+
+    private static void pngChunk(java.io.ByteArrayOutputStream out, String type, byte[] data) throws Exception {
+        byte[] t = type.getBytes(java.nio.charset.StandardCharsets.US_ASCII);
+        out.write(java.nio.ByteBuffer.allocate(4).putInt(data.length).array());
+        out.write(t);
+        out.write(data);
+        java.util.zip.CRC32 crc = new java.util.zip.CRC32();
+        crc.update(t);
+        crc.update(data);
+        out.write(java.nio.ByteBuffer.allocate(4).putInt((int) crc.getValue()).array());
+    }
+
     @Test
     void aCameraIndexThatDoesNotExistIsAClearError() {
         CameraSource c = new CameraSource(CameraSource.Settings.of(97).withResolution(640, 480).withFps(30));
