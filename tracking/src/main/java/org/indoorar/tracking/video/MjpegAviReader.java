@@ -232,16 +232,17 @@ public final class MjpegAviReader implements AutoCloseable {
         ByteBuffer b = readAt(at, 8);
         int id = b.getInt(0);
         long length = u32(b, 4);
-        if (at + 8 + length > parentEnd) {
-            throw corrupt(at, "the '" + name(id) + "' " + (id == LIST ? "list" : "chunk") + " at byte " + at + " declares "
-                    + length + " bytes, past the end of " + parent + " at byte " + parentEnd);
-        }
         int type = 0;
-        if (id == LIST) {
-            if (length < 4) {
-                throw corrupt(at, "the list at byte " + at + " is too short for its type (" + length + " bytes)");
-            }
+        if (id == LIST && length >= 4 && at + 12 <= parentEnd) {
             type = readAt(at + 8, 4).getInt(0);
+        }
+        String what = id == LIST ? "the '" + name(type) + "' list" : "the '" + name(id) + "' chunk";
+        if (at + 8 + length > parentEnd) {
+            throw corrupt(at, what + " at byte " + at + " declares " + length + " bytes, past the end of " + parent
+                    + " at byte " + parentEnd);
+        }
+        if (id == LIST && length < 4) {
+            throw corrupt(at, "the list at byte " + at + " is too short for its type (" + length + " bytes)");
         }
         return new Chunk(at, id, length, type);
     }

@@ -185,8 +185,10 @@ public final class TrackCommand implements Callable<Integer> {
         if (end.outcome() == SessionEnd.Outcome.STOPPED) {
             o.println("stopped (--keep-on-interrupt): the outputs hold the frames tracked so far");
         }
-        for (Path p : end.written()) {
-            o.println("wrote " + p);
+        for (Path p : new Path[] {out, preview}) {
+            if (p != null && end.written().contains(p)) {
+                o.println("wrote " + p);
+            }
         }
         return ExitCodes.OK;
     }
