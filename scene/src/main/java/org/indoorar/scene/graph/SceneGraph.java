@@ -112,10 +112,12 @@ public final class SceneGraph {
             // glTF point p sits at world (E0 + x, N0 - z, H0 + y): in the site frame, translate by O - S.
             s.setLocalTranslation(site.worldToJme(new Vec3(o.easting(), o.northing(), o.height())));
         } else {
-            // Model frame point = glTF point + origin (in glTF axes); world = T + s R(alpha) axes(m).
+            // Model frame point = glTF point p + origin o (in glTF axes); world = T + s R(alpha) axes(p + o)
+            // = toWorld(o) + s R(alpha) axes(p). The world point of o is computed in double and only its
+            // distance from the site origin becomes a float: o and T may each be millions of metres.
             Node holder = new Node(s.getName() + "#placement");
-            Vector3f originInModel = new Vector3f((float) o.easting(), (float) o.height(), (float) -o.northing());
-            s.setLocalTranslation(originInModel);
+            double[] originInWorld = placement.toWorld(o.easting(), o.height(), -o.northing());
+            s.setLocalTranslation(Vector3f.ZERO);
             Node axes = new Node("axes");
             if (placement.zUp()) {
                 axes.setLocalRotation(new Quaternion().fromAngleAxis(-FastMath.HALF_PI, Vector3f.UNIT_X));
@@ -124,7 +126,7 @@ public final class SceneGraph {
             holder.attachChild(axes);
             holder.setLocalScale((float) placement.scale());
             holder.setLocalRotation(new Quaternion().fromAngleAxis((float) placement.alpha(), Vector3f.UNIT_Y));
-            holder.setLocalTranslation(site.worldToJme(new Vec3(placement.easting(), placement.northing(), placement.height())));
+            holder.setLocalTranslation(site.worldToJme(new Vec3(originInWorld[0], originInWorld[1], originInWorld[2])));
             s = holder;
         }
         model().attachChild(s);

@@ -21,6 +21,7 @@ import org.indoorar.scene.graph.LoadedModel;
 import org.indoorar.scene.graph.ModelViewpoint;
 import org.indoorar.scene.graph.SceneGraph;
 import org.indoorar.scene.graph.JmeSiteFrame;
+import org.indoorar.scene.place.Placement;
 
 /**
  * Renders a .glb offscreen from a viewpoint to an image: to look at converted models and GIS
@@ -39,7 +40,7 @@ public final class ModelSnapshot {
      */
     public static BufferedImage render(Path glb, SnapshotRequest req) throws IOException, GlUnavailableException {
         GlbFile summary = GlbFile.read(glb);
-        JmeSiteFrame site = JmeSiteFrame.of(summary.origin());
+        JmeSiteFrame site = siteFrame(summary, Placement.load(glb));
         try (OffscreenRenderer r = OffscreenRenderer.start(req.width(), req.height(), 0)) {
             IOException[] failure = {null};
             r.run(() -> {
@@ -71,6 +72,29 @@ public final class ModelSnapshot {
             r.capture(); // let the states initialise and the first frame settle
             return r.capture();
         }
+    }
+
+    /**
+     * The site frame the picture is rendered in: the model's own origin, or, for a model placed in
+     * the world ({@code model place}), the world point where the placement puts the centre of its
+     * bounds. jME holds coordinates relative to this point in floats, so it must be near the model:
+     * a model in its own small frame placed at Montreal coordinates has an origin at the world's
+     * origin, 5,000 km away, where a float steps by half a metre.
+     */
+    static JmeSiteFrame siteFrame(GlbFile summary, Placement placement) {
+        if (placement == null) {
+            return JmeSiteFrame.of(summary.origin());
+        }
+        double[] c = {0, 0, 0};
+        if (summary.min() != null && summary.max() != null) {
+            for (int k = 0; k < 3; k++) {
+                c[k] = (summary.min()[k] + summary.max()[k]) / 2;
+            }
+        }
+        // glTF point c is the model-frame point c + origin (glTF axes: E0, H0, -N0), as SceneGraph places it.
+        org.indoorar.gltf.Origin o = summary.origin();
+        double[] w = placement.toWorld(c[0] + o.easting(), c[1] + o.height(), c[2] - o.northing());
+        return JmeSiteFrame.at(new Vec3(w[0], w[1], w[2]));
     }
 
     private static void fromViewpoint(Camera cam, SceneGraph scene, LoadedModel model, SnapshotRequest req)

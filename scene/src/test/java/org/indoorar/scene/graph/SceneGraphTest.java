@@ -83,6 +83,36 @@ class SceneGraphTest {
         assertThat(expected[1]).isCloseTo(5_000_204, within(1e-6));
     }
 
+    /**
+     * A .glb whose own origin is far from the world's (a VRML model in world coordinates) placed by
+     * a placement: the origin and the translation cancel, which they must do in double. They were
+     * each rounded to floats (N 5,039,511.305 became 5,039,511.5) and the model moved by 0.2 m.
+     */
+    @Test
+    void aPlacedModelWithAFarOriginKeepsItsMillimetres() throws IOException {
+        Path file = dir.resolve("far.glb");
+        org.indoorar.gltf.GltfBuilder b = new org.indoorar.gltf.GltfBuilder()
+                .origin(new org.indoorar.gltf.Origin(298_712.4, 5_039_511.305, 74, "EPSG:32188"));
+        int mat = b.addMaterial(org.indoorar.gltf.Material.opaque("m", 1, 1, 1));
+        int mesh = b.addMesh(org.indoorar.gltf.Mesh.of("q", TestModels.quad(new float[] {0, 0, 0, 2, 0, 0, 2, 0, -2, 0, 0, -2},
+                new float[] {0, 1, 0}, mat)));
+        b.addNode(org.indoorar.gltf.Node.ofMesh("Slab", mesh));
+        b.write(file);
+        // The model's frame is the world less 298,000 m east and 5,039,000 m north, turned 10 degrees.
+        Placement p = new Placement(Math.toRadians(10), 1, 298_000, 5_039_000, 0, false);
+        p.save(file);
+        SceneGraph sg = new SceneGraph(new JmeSiteFrame(p.toWorld(298_712.4, 74, -5_039_511.305)[0],
+                p.toWorld(298_712.4, 74, -5_039_511.305)[1], 74), assets);
+        sg.load(new GlbLoader(assets), file);
+        sg.update(0);
+        Geometry slab = geometryOf(sg.model(), "Slab");
+        double[] expected = p.toWorld(298_712.4 + 2, 74, -5_039_511.305);
+        Vec3 got = sg.site().jmeToWorld(slab.localToWorld(new Vector3f(2, 0, 0), null));
+        assertThat(got.x()).isCloseTo(expected[0], within(1e-3));
+        assertThat(got.y()).isCloseTo(expected[1], within(1e-3));
+        assertThat(got.z()).isCloseTo(expected[2], within(1e-3));
+    }
+
     @Test
     void displayStylesChangeMaterialsAndComeBack() throws IOException {
         SceneGraph sg = new SceneGraph(JmeSiteFrame.of(TestModels.ROOM_ORIGIN), assets);
