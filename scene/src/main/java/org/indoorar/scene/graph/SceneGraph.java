@@ -33,8 +33,10 @@ import org.indoorar.scene.place.Placement;
  * root and switch with {@link #setLightsOn}.
  *
  * <p>Threading: build and change a detached SceneGraph on any one thread; once its roots are
- * attached to a viewport, change it only on the render thread ({@code app.enqueue}). Loading the
- * .glb ({@link GlbLoader#load}) may happen on a worker; {@link #addModel} then on the render thread.
+ * attached to a viewport, change it only on the render thread ({@code app.enqueue}): its changing
+ * methods then throw an {@link IllegalThreadStateException} on another thread
+ * ({@link RenderThreadWarden}). Loading the .glb ({@link GlbLoader#load}) may happen on a worker;
+ * {@link #addModel} then on the render thread.
  */
 public final class SceneGraph {
 
@@ -106,6 +108,7 @@ public final class SceneGraph {
 
     /** Adds a loaded model to the model branch, with an optional CAD placement (null for none). */
     public void addModel(LoadedModel m, Placement placement) {
+        RenderThreadWarden.check(model());
         Spatial s = m.spatial();
         Origin o = m.origin();
         if (placement == null) {
@@ -136,12 +139,14 @@ public final class SceneGraph {
 
     /** Attaches a Spatial to the augmentation branch (in jME site coordinates) with the branch's style. */
     public void addAugmentation(Spatial s) {
+        RenderThreadWarden.check(augmentation());
         augmentation().attachChild(s);
         styler.apply(augmentation(), styles.get(Branch.AUGMENTATION));
     }
 
     /** Removes an augmentation. */
     public void removeAugmentation(Spatial s) {
+        RenderThreadWarden.check(augmentation());
         augmentation().detachChild(s);
         styler.forget(s);
     }
@@ -153,6 +158,7 @@ public final class SceneGraph {
 
     /** Sets the style of a branch and restyles it now. */
     public void setStyle(Branch b, DisplayStyle style) {
+        RenderThreadWarden.check(roots.get(b));
         styles.put(b, Objects.requireNonNull(style, "style"));
         styler.apply(roots.get(b), style);
     }
@@ -169,6 +175,7 @@ public final class SceneGraph {
      * {@link DisplayStyle#withLit(boolean) DisplayStyle.withLit(false)}.
      */
     public void setLightsOn(boolean on) {
+        roots.values().forEach(RenderThreadWarden::check);
         if (on == lightsOn) {
             return;
         }
@@ -186,12 +193,14 @@ public final class SceneGraph {
 
     /** Shows or hides the virtual model without touching the augmentation. */
     public void setModelVisible(boolean visible) {
+        RenderThreadWarden.check(model());
         model().setCullHint(visible && !styles.get(Branch.MODEL).invisible() ? Spatial.CullHint.Inherit
                 : Spatial.CullHint.Always);
     }
 
     /** Updates logical then geometric state of both roots (call once a frame on the render thread). */
     public void update(float tpf) {
+        roots.values().forEach(RenderThreadWarden::check);
         for (Node n : roots.values()) {
             n.updateLogicalState(tpf);
         }

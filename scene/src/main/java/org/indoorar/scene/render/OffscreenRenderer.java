@@ -8,6 +8,7 @@ import com.jme3.system.JmeContext;
 import com.jme3.texture.Image;
 import com.jme3.util.BufferUtils;
 import java.awt.image.BufferedImage;
+import org.indoorar.scene.graph.RenderThreadWarden;
 import java.nio.ByteBuffer;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CompletableFuture;
@@ -27,7 +28,8 @@ import java.util.concurrent.atomic.AtomicReference;
  * capped (default 30 frames a second) so an idle renderer does not burn a shared CPU.
  *
  * <p>Threading: {@link #call} runs a task on the render thread and waits for it; every change to
- * the attached scene must go through it. {@link #capture} returns the next frame rendered after
+ * the attached scene must go through it (a {@link RenderThreadWarden} guards the scenes of every
+ * view). {@link #capture} returns the next frame rendered after
  * every task queued before it. {@link #close} stops the application through its own
  * {@code stop()}; never {@code System.exit}.
  */
@@ -226,6 +228,9 @@ public final class OffscreenRenderer implements AutoCloseable {
         @Override
         public void simpleInitApp() {
             thread = Thread.currentThread();
+            RenderThreadWarden.guard(rootNode);
+            RenderThreadWarden.guard(guiNode);
+            stateManager.attach(new RenderThreadWarden());
             ready.countDown();
         }
 
