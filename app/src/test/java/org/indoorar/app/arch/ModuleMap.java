@@ -25,8 +25,8 @@ import java.util.List;
  * and what each module never imports from the libraries: tracking no jME (nor LWJGL, its
  * backend), no AWT at all (it does not use java.awt, not even java.awt.image: its images are
  * OpenCV's) and no Swing; scene no OpenCV and no Swing (java.awt.image for captured frames is
- * allowed); gis no jME and no Swing (Java2D drawing for maps is allowed). Only the application's
- * {@code Main} may end the JVM.
+ * allowed); gis no jME and no Swing (Java2D drawing for maps is allowed); no module but app uses
+ * Swing. Only the application's {@code Main} may end the JVM.
  */
 final class ModuleMap {
 
@@ -42,7 +42,7 @@ final class ModuleMap {
     /** Every rule, each with a description that says what it forbids. */
     static List<ArchRule> rules(String root) {
         return List.of(dependencies(root), everyClassInAModule(root), trackingLibraries(root),
-                sceneLibraries(root), gisLibraries(root), onlyMainEndsTheJvm(root));
+                sceneLibraries(root), gisLibraries(root), onlyAppUsesSwing(root), onlyMainEndsTheJvm(root));
     }
 
     /** Which module may use which: the arrows of the map. */
@@ -87,6 +87,13 @@ final class ModuleMap {
         return noClasses().that().resideInAPackage(root + ".gis..")
                 .should().dependOnClassesThat().resideInAnyPackage(JME[0], JME[1], SWING)
                 .as("gis never uses jME or Swing (Java2D drawing is allowed)");
+    }
+
+    /** The window is the application's: every other module is usable without Swing. */
+    static ArchRule onlyAppUsesSwing(String root) {
+        return noClasses().that().resideInAPackage(root + "..").and().resideOutsideOfPackage(root + ".app..")
+                .should().dependOnClassesThat().resideInAPackage(SWING)
+                .as("only app uses Swing");
     }
 
     /** System.exit from inside a jME canvas application can deadlock in the shutdown hooks. */

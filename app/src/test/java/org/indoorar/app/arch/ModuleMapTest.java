@@ -64,10 +64,11 @@ class ModuleMapTest {
                         "tracking.ReadsABufferedImage"),
                 ModuleMap.sceneLibraries(FIXTURE), List.of("scene.UsesOpenCv"),
                 ModuleMap.gisLibraries(FIXTURE), List.of("gis.ShowsASwingMap"),
+                ModuleMap.onlyAppUsesSwing(FIXTURE), List.of("tracking.ShowsASwingWindow", "gis.ShowsASwingMap"),
                 ModuleMap.onlyMainEndsTheJvm(FIXTURE), List.of("gis.EndsTheJvm"));
         assertThat(expected).hasSize(ModuleMap.rules(FIXTURE).size());
         List<String> keepers = List.of("common.Value", "config.ReadsCommon", "tracking.DetectsWithOpenCv",
-                "scene.DrawsIntoAnImage", "gis.DrawsAMap", "app.Main");
+                "scene.DrawsIntoAnImage", "gis.DrawsAMap", "app.Main", "app.ShowsTheWindow");
         expected.forEach((rule, offenders) -> {
             EvaluationResult result = rule.evaluate(fixture);
             assertThat(result.hasViolation()).as(rule.getDescription()).isTrue();
