@@ -232,10 +232,15 @@ public final class EdgeCornerRefiner {
         double sMax = len / 2 - settings.endMargin() * len;
         double mx = (ax + bx) / 2;
         double my = (ay + by) / 2;
-        int x0 = (int) Math.floor(Math.min(rawAx, rawBx) - hw - 2);
-        int x1 = (int) Math.ceil(Math.max(rawAx, rawBx) + hw + 2);
-        int y0 = (int) Math.floor(Math.min(rawAy, rawBy) - hw - 2);
-        int y1 = (int) Math.ceil(Math.max(rawAy, rawBy) + hw + 2);
+        // the band's pixels, within the patch (outside it every sample is NaN): however far an absurd
+        // lens model throws the raw ends, the scan stays the patch's size
+        int x0 = Math.max(patch.left(), (int) Math.floor(Math.min(rawAx, rawBx) - hw - 2));
+        int x1 = Math.min(patch.right(), (int) Math.ceil(Math.max(rawAx, rawBx) + hw + 2));
+        int y0 = Math.max(patch.top(), (int) Math.floor(Math.min(rawAy, rawBy) - hw - 2));
+        int y1 = Math.min(patch.bottom(), (int) Math.ceil(Math.max(rawAy, rawBy) + hw + 2));
+        if (x1 < x0 || y1 < y0) {
+            return null;
+        }
         int cap = (x1 - x0 + 1) * (y1 - y0 + 1);
         double[] ss = new double[cap];
         double[] ds = new double[cap];

@@ -52,6 +52,26 @@ final class GreyPatch {
         return new GreyPatch(ax, ay, w, h, data);
     }
 
+    /** The first column of the patch, whole-image pixels. */
+    int left() {
+        return x0;
+    }
+
+    /** The last column of the patch (less than {@link #left()} when the patch is empty). */
+    int right() {
+        return x0 + w - 1;
+    }
+
+    /** The first row of the patch. */
+    int top() {
+        return y0;
+    }
+
+    /** The last row of the patch (less than {@link #top()} when the patch is empty). */
+    int bottom() {
+        return y0 + h - 1;
+    }
+
     /** The grey value of pixel (x, y), or NaN outside the patch. */
     double sampleAt(int x, int y) {
         int lx = x - x0;

@@ -1,7 +1,9 @@
 package org.indoorar.tracking.detect;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 
+import java.time.Duration;
 import java.util.List;
 import java.util.Random;
 import org.indoorar.config.library.ArucoDictionary;
@@ -62,5 +64,31 @@ class EdgeCornerRefinerTest {
         assertThat(n).isGreaterThan(100);
         assertThat(sumFit / n).isLessThan(0.06);
         assertThat(sumFit / n).isLessThan(sumRough / n / 4);
+    }
+
+    /**
+     * An absurd lens model (a coefficient of 1e300, or the largest an intrinsics file may give) must
+     * not keep the refiner busy: its corners, distorted back, lie far outside the image, and the edge
+     * fit once scanned every whole pixel between them.
+     */
+    @Test
+    void anAbsurdLensModelEndsQuickly() {
+        SyntheticMarkerView view = new SyntheticMarkerView(CAMERA, ArucoDictionary.DICT_4X4_50, 7);
+        SyntheticMarkerView.Marker m = new SyntheticMarkerView.Marker(7, 0.2, pose(0.25, 0.1, 1.2, 20, 10, 5));
+        Mat img = view.render(List.of(m), SyntheticMarkerView.Degradation.CORRIDOR, 1);
+        try (MarkerDetector det = new MarkerDetector(ArucoDictionary.DICT_4X4_50)) {
+            List<MarkerDetection> rough = det.detectRough(img);
+            assertThat(rough).hasSize(1);
+            for (double k1 : new double[] {1e300, 1e4, -1e4}) {
+                CameraIntrinsics lens = new CameraIntrinsics(640, 480, CAMERA.fx(), CAMERA.fy(), CAMERA.cx(),
+                        CAMERA.cy(), new double[] {k1, 0, 0, 0, 0});
+                EdgeCornerRefiner.Result r = assertTimeoutPreemptively(Duration.ofSeconds(10),
+                        () -> new EdgeCornerRefiner().refine(img, rough.get(0), 6, lens));
+                // whatever the fit makes of such a lens, it keeps its corners near OpenCV's or gives them back
+                assertThat(r.detection().maxCornerDistance(rough.get(0))).as("k1 %s", k1).isLessThan(5);
+            }
+        } finally {
+            img.release();
+        }
     }
 }
