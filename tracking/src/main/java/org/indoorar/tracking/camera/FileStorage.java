@@ -63,21 +63,27 @@ final class FileStorage {
     }
 
     /**
-     * The file's text, read through a bounded stream (never trusting the file's size: a FIFO or a
-     * device has none).
+     * The file's bytes, at most {@link #MAX_BYTES} + 1 of them, read through a bounded stream (never
+     * trusting the file's size: a FIFO or a device has none).
      *
-     * @throws InputException when the file is missing, unreadable, larger than {@link #MAX_BYTES} or
-     *                        not UTF-8 text
+     * @throws InputException when the file is missing or unreadable
      */
-    static String readText(Path file) {
-        byte[] bytes;
+    static byte[] readBytes(Path file) {
         try (InputStream in = Files.newInputStream(file)) {
-            bytes = in.readNBytes(MAX_BYTES + 1);
+            return in.readNBytes(MAX_BYTES + 1);
         } catch (NoSuchFileException e) {
             throw new InputException(file, 0, 0, "no such file");
         } catch (IOException e) {
             throw new InputException(file, 0, 0, "cannot be read: " + e.getMessage(), e);
         }
+    }
+
+    /**
+     * A file's bytes as text.
+     *
+     * @throws InputException when there are more than {@link #MAX_BYTES} or they are not UTF-8 text
+     */
+    static String text(Path file, byte[] bytes) {
         if (bytes.length > MAX_BYTES) {
             throw new InputException(file, 0, 0, "more than 1 MB (" + MAX_BYTES + " bytes): camera intrinsics"
                     + " files are a few KB, so this is not one");

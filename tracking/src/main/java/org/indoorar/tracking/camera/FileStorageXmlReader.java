@@ -4,6 +4,7 @@ import java.io.StringReader;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.Map;
+import java.util.MissingResourceException;
 import javax.xml.stream.XMLInputFactory;
 import javax.xml.stream.XMLStreamConstants;
 import javax.xml.stream.XMLStreamException;
@@ -37,6 +38,7 @@ final class FileStorageXmlReader {
     }
 
     Map<String, Node> read(String text) {
+        refuseDoctype(text);
         Map<String, Node> out = new LinkedHashMap<>();
         XMLInputFactory f = XMLInputFactory.newDefaultFactory();
         f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
@@ -78,6 +80,13 @@ final class FileStorageXmlReader {
             int col = e.getLocation() == null ? 0 : e.getLocation().getColumnNumber();
             throw new InputException(file, Math.max(line, 0), Math.max(col, 0), "not well-formed XML: "
                     + cleanMessage(e.getMessage()), e);
+        } catch (MissingResourceException e) {
+            // the JDK's parser, reporting some errors, looks for a message its bundle lacks (found by
+            // fuzzing: a control character in a DOCTYPE): the input is malformed all the same
+            int line = r == null ? 0 : Math.max(0, r.getLocation().getLineNumber());
+            int col = r == null ? 0 : Math.max(0, r.getLocation().getColumnNumber());
+            throw new InputException(file, line, col, "not well-formed XML (the parser's error \""
+                    + e.getKey() + "\")", e);
         } finally {
             if (r != null) {
                 try {
@@ -86,6 +95,43 @@ final class FileStorageXmlReader {
                     // reading is over
                 }
             }
+        }
+    }
+
+    /**
+     * Refuses a DOCTYPE in the prolog (before the root element) at its own line and column, before the
+     * parser reads it: OpenCV writes none, and the intrinsics need no DTD.
+     */
+    private void refuseDoctype(String text) {
+        int k = 0;
+        int n = text.length();
+        while (k < n) {
+            char c = text.charAt(k);
+            if (Character.isWhitespace(c) || c == '\uFEFF') {
+                k++;
+            } else if (text.startsWith("<?", k)) {
+                int end = text.indexOf("?>", k + 2);
+                k = end < 0 ? n : end + 2;
+            } else if (text.startsWith("<!--", k)) {
+                int end = text.indexOf("-->", k + 4);
+                k = end < 0 ? n : end + 3;
+            } else {
+                break;
+            }
+        }
+        if (text.startsWith("<!DOCTYPE", k)) {
+            int line = 1;
+            int col = 1;
+            for (int j = 0; j < k; j++) {
+                if (text.charAt(j) == '\n') {
+                    line++;
+                    col = 1;
+                } else {
+                    col++;
+                }
+            }
+            throw new InputException(file, line, col, "a DOCTYPE is not allowed in camera intrinsics (OpenCV"
+                    + " writes none; entities are neither declared nor resolved)");
         }
     }
 

@@ -74,9 +74,19 @@ public final class IntrinsicsFiles {
      * @throws InputException when the file is missing, malformed, incomplete or past a limit
      */
     public static CameraIntrinsics read(Path file, int defaultWidth, int defaultHeight) {
-        String text = FileStorage.readText(file);
-        String head = text.stripLeading();
-        Map<String, Node> nodes = head.startsWith("<") ? new FileStorageXmlReader(file).read(text)
+        return parse(file, FileStorage.readBytes(file), null, defaultWidth, defaultHeight);
+    }
+
+    /**
+     * Intrinsics from a file's bytes (what {@link #read(Path, int, int)} does once it has read them).
+     *
+     * @param file   the file, for messages
+     * @param format how to read them; null: by the content (XML starts with "&lt;", anything else is YAML)
+     */
+    static CameraIntrinsics parse(Path file, byte[] bytes, Format format, int defaultWidth, int defaultHeight) {
+        String text = FileStorage.text(file, bytes);
+        boolean xml = format == null ? text.stripLeading().startsWith("<") : format == Format.XML;
+        Map<String, Node> nodes = xml ? new FileStorageXmlReader(file).read(text)
                 : new FileStorageYamlReader(file).read(text);
         return toIntrinsics(file, nodes, defaultWidth, defaultHeight);
     }

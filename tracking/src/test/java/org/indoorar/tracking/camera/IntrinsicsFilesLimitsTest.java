@@ -167,7 +167,7 @@ class IntrinsicsFilesLimitsTest {
         String external = "<?xml version=\"1.0\"?>\n<!DOCTYPE opencv_storage [\n<!ENTITY x SYSTEM \""
                 + secret.toUri() + "\">\n]>\n<opencv_storage>\n<image_width>&x;</image_width>\n</opencv_storage>\n";
         InputException e = refused(write("xxe.xml", external));
-        assertThat(e.getMessage()).contains("xxe.xml:").contains("DOCTYPE").doesNotContain("the secret");
+        assertThat(e.getMessage()).contains("xxe.xml:2:1: a DOCTYPE is not allowed").doesNotContain("the secret");
         StringBuilder laughs = new StringBuilder("<?xml version=\"1.0\"?>\n<!DOCTYPE opencv_storage [\n"
                 + "<!ENTITY a0 \"lol\">\n");
         for (int i = 1; i < 10; i++) {
@@ -175,6 +175,10 @@ class IntrinsicsFilesLimitsTest {
         }
         laughs.append("]>\n<opencv_storage><image_width>&a9;</image_width></opencv_storage>\n");
         assertThat(refused(write("laughs.xml", laughs.toString())).getMessage()).contains("DOCTYPE");
+        // found by fuzzing: a control character in a DOCTYPE made the JDK's parser throw a
+        // MissingResourceException (its message for the error is missing from its bundle)
+        String control = external.replace("<!ENTITY x", "<!ENTITY\u0001x");
+        assertThat(refused(write("control.xml", control)).getMessage()).contains("control.xml:2:1: a DOCTYPE");
         // an undeclared entity is an error, not text
         Path undeclared = write("entity.xml", xml("0 0 0 0 0").replace("<image_width>640", "<image_width>&x;640"));
         assertThat(refused(undeclared).getMessage()).contains("entity.xml:3:");

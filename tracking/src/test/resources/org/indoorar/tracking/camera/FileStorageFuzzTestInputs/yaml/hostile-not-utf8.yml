@@ -1,0 +1,3 @@
+%YAML:1.0
+# café
+image_width: 640
