@@ -6,6 +6,7 @@ import jakarta.xml.bind.Marshaller;
 import jakarta.xml.bind.Unmarshaller;
 import jakarta.xml.bind.ValidationEvent;
 import jakarta.xml.bind.ValidationEventLocator;
+import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
@@ -44,7 +45,8 @@ import org.xml.sax.XMLReader;
  *
  * <p>Loading validates the file against the XSD ({@value #SCHEMA_RESOURCE}) and then checks the
  * geometry of every marker; every problem found is reported with file, line, column and marker, all
- * at once. Saving writes a schema-valid file through a temporary file in the same folder and an
+ * at once. A file is read once, at most {@link #MAX_FILE_BYTES}; a DOCTYPE is refused (no DTD, no
+ * entities, nothing read from elsewhere). Saving writes a schema-valid file through a temporary file in the same folder and an
  * atomic move, so a crash never leaves a half-written library in place of a good one.
  *
  * <p>Thread-safe: the JAXB context and schema are shared; marshallers are created per call.
@@ -53,6 +55,13 @@ public final class MarkerLibraryXml {
 
     public static final String NAMESPACE = "urn:indoorar:marker-library:2";
     public static final String SCHEMA_RESOURCE = "/org/indoorar/config/library/marker-library-2.xsd";
+
+    /**
+     * The largest marker library file read: 4 MiB. A marker takes about 700 bytes, and the largest
+     * ArUco dictionary has 1,024 ids, so a real library is well under 1 MiB; a larger file is not
+     * a library (a video, {@code /dev/zero}) and is refused before it fills the memory.
+     */
+    public static final int MAX_FILE_BYTES = 4 << 20;
 
     private static final JAXBContext CONTEXT;
     private static final Schema SCHEMA;
@@ -94,10 +103,11 @@ public final class MarkerLibraryXml {
     public static MarkerLibrary load(Path file) throws MarkerLibraryException {
         checkReadable(file);
         Path display = file;
-        List<MarkerStart> starts = scan(display);
+        byte[] bytes = LibraryBytes.read(file, MAX_FILE_BYTES);
+        List<MarkerStart> starts = scan(display, bytes);
 
         List<Problem> problems = new ArrayList<>();
-        XmlMarkerLibrary xml = unmarshal(display, starts, problems);
+        XmlMarkerLibrary xml = unmarshal(display, bytes, starts, problems);
         MarkerLibrary library = xml == null ? null : toDomain(display, xml, problems);
         if (!problems.isEmpty() || library == null) {
             if (problems.isEmpty()) {
@@ -155,14 +165,6 @@ public final class MarkerLibraryXml {
         if (!Files.isReadable(file)) {
             throw new MarkerLibraryException(List.of(new Problem(file, 0, 0, null, "cannot be read (permissions)")));
         }
-        try {
-            if (Files.size(file) == 0) {
-                throw new MarkerLibraryException(List.of(new Problem(file, 1, 1, null,
-                        "the file is empty; a marker library is an XML file with a MarkerLibrary root element")));
-            }
-        } catch (IOException e) {
-            throw new MarkerLibraryException(new Problem(file, 0, 0, null, "cannot be read: " + e.getMessage()), e);
-        }
     }
 
     /** Where a Marker element starts, and its MarkerId text if any, to name markers in messages. */
@@ -173,60 +175,22 @@ public final class MarkerLibraryXml {
      * A first pass over the file with StAX: a clear message on non-XML files and wrong roots or
      * namespaces, and the start line and id of every Marker element.
      */
-    /**
-     * Refuses a file that declares no encoding or UTF-8 but is not UTF-8, naming the line, column
-     * and byte: the JDK's parser would print "[Fatal Error] :-1:-1: ..." on stderr and then report
-     * the error without a place.
-     */
-    static void checkUtf8(Path file) throws MarkerLibraryException {
-        byte[] bytes;
-        try {
-            bytes = Files.readAllBytes(file);
-        } catch (IOException e) {
-            throw new MarkerLibraryException(new Problem(file, 0, 0, null, "cannot be read: " + e.getMessage()), e);
-        }
-        int bom = bytes.length >= 3 && (bytes[0] & 0xFF) == 0xEF && (bytes[1] & 0xFF) == 0xBB
-                && (bytes[2] & 0xFF) == 0xBF ? 3 : 0;
-        String head = new String(bytes, bom, Math.min(bytes.length - bom, 200), java.nio.charset.StandardCharsets.ISO_8859_1);
-        java.util.regex.Matcher m = java.util.regex.Pattern.compile("^<\\?xml[^>]*encoding\\s*=\\s*[\"']([^\"']+)")
-                .matcher(head);
-        if (m.find() && !m.group(1).equalsIgnoreCase("UTF-8")) {
-            return; // another declared encoding: the parser decodes it
-        }
-        java.nio.charset.CharsetDecoder d = java.nio.charset.StandardCharsets.UTF_8.newDecoder()
-                .onMalformedInput(java.nio.charset.CodingErrorAction.REPORT)
-                .onUnmappableCharacter(java.nio.charset.CodingErrorAction.REPORT);
-        java.nio.ByteBuffer in = java.nio.ByteBuffer.wrap(bytes, bom, bytes.length - bom);
-        java.nio.CharBuffer out = java.nio.CharBuffer.allocate(bytes.length);
-        java.nio.charset.CoderResult r = d.decode(in, out, true);
-        if (r.isError()) {
-            int bad = in.position();
-            int line = 1;
-            int col = 1;
-            for (int i = 0; i < out.position(); i++) {
-                if (out.get(i) == '\n') {
-                    line++;
-                    col = 1;
-                } else {
-                    col++;
-                }
-            }
-            throw new MarkerLibraryException(List.of(new Problem(file, line, col, null, String.format(java.util.Locale.ROOT,
-                    "not UTF-8 text: byte 0x%02X at offset %d (a marker library is UTF-8 XML)", bytes[bad] & 0xFF, bad))));
-        }
-    }
-
-    private static List<MarkerStart> scan(Path file) throws MarkerLibraryException {
+    private static List<MarkerStart> scan(Path file, byte[] bytes) throws MarkerLibraryException {
         List<MarkerStart> starts = new ArrayList<>();
         XMLInputFactory f = XMLInputFactory.newFactory();
         f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
         f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
-        checkUtf8(file);
-        try (InputStream in = Files.newInputStream(file)) {
+        try (InputStream in = new ByteArrayInputStream(bytes)) {
             XMLStreamReader r = f.createXMLStreamReader(in);
             try {
                 while (r.hasNext()) {
-                    if (r.next() == XMLStreamConstants.START_ELEMENT) {
+                    int ev = r.next();
+                    if (ev == XMLStreamConstants.DTD) {
+                        // LibraryBytes finds a DOCTYPE where it starts; this is the parser's word for one it missed
+                        throw new MarkerLibraryException(List.of(new Problem(file, r.getLocation().getLineNumber(),
+                                r.getLocation().getColumnNumber(), null, LibraryBytes.NO_DOCTYPE)));
+                    }
+                    if (ev == XMLStreamConstants.START_ELEMENT) {
                         String ns = r.getNamespaceURI();
                         String name = r.getLocalName();
                         int line = r.getLocation().getLineNumber();
@@ -301,9 +265,9 @@ public final class MarkerLibraryXml {
         return found;
     }
 
-    private static XmlMarkerLibrary unmarshal(Path file, List<MarkerStart> starts, List<Problem> problems)
+    private static XmlMarkerLibrary unmarshal(Path file, byte[] bytes, List<MarkerStart> starts, List<Problem> problems)
             throws MarkerLibraryException {
-        try (InputStream in = Files.newInputStream(file)) {
+        try (InputStream in = new ByteArrayInputStream(bytes)) {
             SAXParserFactory spf = SAXParserFactory.newInstance();
             spf.setNamespaceAware(true);
             spf.setFeature("http://apache.org/xml/features/disallow-doctype-decl", true);

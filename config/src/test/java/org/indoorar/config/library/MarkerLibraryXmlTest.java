@@ -165,6 +165,68 @@ class MarkerLibraryXmlTest {
         assertThat(p.message()).contains("the file is empty");
     }
 
+    // ------------------------------------------------------------ hostile files
+
+    @Test
+    void aDoctypeIsRefusedWhereItStarts() throws Exception {
+        String entity = "<?xml version=\"1.0\"?>\n<!-- a comment -->\n  <!DOCTYPE MarkerLibrary [ <!ENTITY x SYSTEM "
+                + "\"file:///etc/passwd\"> ]>\n" + HEAD.substring(HEAD.indexOf('\n') + 1) + goodMarker(1)
+                        .replace("Room 1", "&x;") + TAIL;
+        Problem p = onlyProblem(write(dir, "xxe.xml", entity));
+        assertThat(p.line()).isEqualTo(3);
+        assertThat(p.column()).isEqualTo(3);
+        assertThat(p.message()).startsWith("a DOCTYPE is not allowed in a marker library");
+        // without an internal subset, and with a byte order mark before it
+        Path plain = write(dir, "dtd.xml", "\uFEFF<!DOCTYPE MarkerLibrary SYSTEM \"lib.dtd\">\n" + HEAD.substring(HEAD.indexOf('\n') + 1)
+                + goodMarker(1) + TAIL);
+        assertThatThrownBy(() -> MarkerLibraryXml.load(plain)).isInstanceOf(MarkerLibraryException.class)
+                .hasMessage(plain + ":1:1: " + LibraryBytes.NO_DOCTYPE);
+    }
+
+    @Test
+    void anEndlessInputIsRefusedAtTheLimit() {
+        Path zero = Path.of("/dev/zero");
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.exists(zero));
+        assertThatThrownBy(() -> MarkerLibraryXml.load(zero)).isInstanceOf(MarkerLibraryException.class)
+                .hasMessage("/dev/zero: holds more than 4 MiB (4,194,304 bytes), the most a marker library may be: "
+                        + "is it the right file?");
+    }
+
+    @Test
+    void aFileOverTheLimitIsRefusedBeforeItIsRead() throws Exception {
+        Path big = dir.resolve("big.xml");
+        try (var out = Files.newOutputStream(big)) {
+            out.write(HEAD.getBytes(java.nio.charset.StandardCharsets.UTF_8));
+            byte[] note = ("<!--" + "x".repeat(1 << 16) + "-->\n").getBytes(java.nio.charset.StandardCharsets.UTF_8);
+            for (int i = 0; i < 70; i++) {
+                out.write(note);
+            }
+            out.write(TAIL.getBytes(java.nio.charset.StandardCharsets.UTF_8));
+        }
+        Problem p = onlyProblem(big);
+        assertThat(p.message()).startsWith("is 4.4 MiB (").endsWith("a marker library may be at most 4 MiB: is it the right file?");
+    }
+
+    @Test
+    void aNamedPipeIsReadOnce() throws Exception {
+        Path fifo = dir.resolve("pipe.xml");
+        Process mk = new ProcessBuilder("mkfifo", fifo.toString()).start();
+        org.junit.jupiter.api.Assumptions.assumeTrue(mk.waitFor() == 0, "no mkfifo");
+        Path good = write(dir, "good.xml", HEAD + goodMarker(4) + TAIL);
+        Process cat = new ProcessBuilder("sh", "-c", "cat '" + good + "' > '" + fifo + "'").start();
+        try {
+            assertThat(MarkerLibraryXml.load(fifo).get(0).markerId()).isEqualTo(4);
+        } finally {
+            cat.destroyForcibly().waitFor();
+        }
+    }
+
+    @Test
+    void devNullIsAnEmptyFile() {
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.exists(Path.of("/dev/null")));
+        assertThat(onlyProblem(Path.of("/dev/null")).message()).contains("the file is empty");
+    }
+
     // ------------------------------------------------------------ bad XML and schema
 
     @Test

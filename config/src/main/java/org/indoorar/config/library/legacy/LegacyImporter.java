@@ -1,7 +1,6 @@
 package org.indoorar.config.library.legacy;
 
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -11,11 +10,14 @@ import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
+import org.indoorar.common.error.InputException;
 import org.indoorar.common.geom.Vec3;
+import org.indoorar.common.io.BoundedInput;
 import org.indoorar.config.library.ArucoDictionary;
 import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;
 import org.indoorar.config.library.MarkerLibraryException;
+import org.indoorar.config.library.MarkerLibraryXml;
 import org.indoorar.config.library.Problem;
 
 /**
@@ -33,6 +35,8 @@ import org.indoorar.config.library.Problem;
  * <p>Ids: each PatternFileName becomes an ArUco id, in file order from 0, or from an id map; the
  * pattern file name is kept in the marker's Note so the printed patterns can be matched. A legacy
  * Scale of 0, 0, 0 means "unset": a warning, and 1 is used.
+ *
+ * <p>A file is read once, as UTF-8, at most {@link #MAX_FILE_BYTES}; a DOCTYPE is refused.
  */
 public final class LegacyImporter {
 
@@ -42,6 +46,12 @@ public final class LegacyImporter {
             warnings = List.copyOf(warnings);
         }
     }
+
+    /** The largest legacy marker file read: 4 MiB, as for a library ({@link MarkerLibraryXml#MAX_FILE_BYTES}). */
+    public static final int MAX_FILE_BYTES = MarkerLibraryXml.MAX_FILE_BYTES;
+
+    /** The largest id map read: 1 MiB (a line a marker). */
+    public static final int MAX_ID_MAP_BYTES = 1 << 20;
 
     private final ArucoDictionary dictionary;
     private final String crs;
@@ -71,7 +81,11 @@ public final class LegacyImporter {
     public static Map<String, Integer> readIdMap(Path file) throws MarkerLibraryException {
         List<String> lines;
         try {
-            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+            lines = BoundedInput.readUtf8(file, MAX_ID_MAP_BYTES, "an id map").lines().toList();
+        } catch (InputException e) {
+            throw new MarkerLibraryException(new Problem(file, e.line(), e.column(), null, e.problem()), e);
+        } catch (java.nio.file.NoSuchFileException e) {
+            throw new MarkerLibraryException(new Problem(file, 0, 0, null, "cannot read the id map: no such file"), e);
         } catch (IOException e) {
             throw new MarkerLibraryException(new Problem(file, 0, 0, null, "cannot read the id map: " + e.getMessage()), e);
         }
@@ -113,7 +127,9 @@ public final class LegacyImporter {
         }
         String text;
         try {
-            text = Files.readString(file, StandardCharsets.UTF_8);
+            text = BoundedInput.readUtf8(file, MAX_FILE_BYTES, "a marker file");
+        } catch (InputException e) {
+            throw new MarkerLibraryException(new Problem(file, e.line(), e.column(), null, e.problem()), e);
         } catch (java.nio.file.NoSuchFileException e) {
             throw new MarkerLibraryException(List.of(new Problem(file, 0, 0, null, "no such file")));
         } catch (IOException e) {
@@ -124,7 +140,7 @@ public final class LegacyImporter {
         }
         LooseXml.Element root;
         try {
-            root = LooseXml.parse(text.startsWith("\uFEFF") ? text.substring(1) : text);
+            root = LooseXml.parse(text);
         } catch (LooseXml.SyntaxError e) {
             throw new MarkerLibraryException(List.of(new Problem(file, e.line, e.column, null, e.getMessage())));
         }

@@ -11,7 +11,8 @@ import java.util.Optional;
  * it accepts the shorthand end tag {@code </>} (closing the innermost open element), prolog,
  * comments and processing instructions, and attributes in single or double quotes. It keeps the
  * line and column of every element so that errors can point at them. Namespace prefixes are
- * dropped from element names.
+ * dropped from element names. A DOCTYPE (or any markup declaration, {@code <!ENTITY ...>}) is
+ * refused at its line and column.
  */
 final class LooseXml {
 
@@ -68,6 +69,10 @@ final class LooseXml {
         }
     }
 
+    /** Why a DOCTYPE is refused. */
+    static final String NO_DOCTYPE = "a DOCTYPE is not allowed in a marker file: DTDs and entity declarations are "
+            + "refused (an entity can read another file or grow without end)";
+
     private final String s;
     private int pos;
     private int line = 1;
@@ -110,6 +115,10 @@ final class LooseXml {
                 skipPast("?>", l, cl);
             } else if (s.startsWith("<!--", pos)) {
                 skipPast("-->", l, cl);
+            } else if (s.startsWith("<!", pos) && pos + 2 < s.length() && Character.isLetter(s.charAt(pos + 2))) {
+                // <!DOCTYPE, <!ENTITY, <!ELEMENT...: no DTD and no entities, as in every XML reader of IndoorAR
+                throw new SyntaxError(l, cl, s.startsWith("<!DOCTYPE", pos) ? NO_DOCTYPE
+                        : "a markup declaration (<!" + name(pos + 2) + ") is not allowed: " + NO_DOCTYPE);
             } else if (s.startsWith("<!", pos)) {
                 skipPast(">", l, cl);
             } else if (s.startsWith("</", pos)) {
@@ -232,6 +241,15 @@ final class LooseXml {
             }
         }
         return b.toString();
+    }
+
+    /** The name that starts at {@code from}, without moving (for a message). */
+    private String name(int from) {
+        int end = from;
+        while (end < s.length() && end - from < 40 && Character.isLetter(s.charAt(end))) {
+            end++;
+        }
+        return s.substring(from, end);
     }
 
     private void skipSpace() {

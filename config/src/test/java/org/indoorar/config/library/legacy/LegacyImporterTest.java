@@ -168,4 +168,59 @@ class LegacyImporterTest {
         assertThat(LegacyImporter.readIdMap(map)).containsExactlyInAnyOrderEntriesOf(
                 Map.of("4x4_384_47.patt", 7, "C:/x/other.patt", 9));
     }
+
+    // ------------------------------------------------------------ hostile files
+
+    private static final String ONE_MARKER = """
+            <MarkerLibrary>
+              <Marker><PatternFileName>a.patt</PatternFileName><LinkID>&x;</>
+                <PatternSideDimension> 100 </>
+                <AbosoluteLocationInWorld><x>1</x><y>2</y><z>-3</z></AbosoluteLocationInWorld>
+                <NormalVector><x>1</x><y>0</y><z>0</z></NormalVector>
+                <UpDirection><x>0</x><y>1</y><z>0</z></UpDirection></Marker>
+            </MarkerLibrary>
+            """;
+
+    @Test
+    void aDoctypeIsRefusedWithItsLineAndColumn() throws Exception {
+        Path f = dir.resolve("xxe.xml");
+        Files.writeString(f, "<?xml version=\"1.0\"?>\n  <!DOCTYPE MarkerLibrary SYSTEM \"markers.dtd\">\n" + ONE_MARKER);
+        assertThatThrownBy(() -> LegacyImporter.withDefaults().importFile(f))
+                .isInstanceOf(MarkerLibraryException.class)
+                .hasMessage(f + ":2:3: " + LooseXml.NO_DOCTYPE);
+        Files.writeString(f, "<!DOCTYPE MarkerLibrary [\n <!ENTITY x SYSTEM \"file:///etc/passwd\">\n]>\n" + ONE_MARKER);
+        assertThatThrownBy(() -> LegacyImporter.withDefaults().importFile(f))
+                .isInstanceOf(MarkerLibraryException.class)
+                .hasMessage(f + ":1:1: " + LooseXml.NO_DOCTYPE);
+        // a declaration on its own, without a DOCTYPE
+        Files.writeString(f, "<MarkerLibrary>\n  <!ENTITY x \"y\">\n</MarkerLibrary>\n");
+        assertThatThrownBy(() -> LegacyImporter.withDefaults().importFile(f))
+                .isInstanceOf(MarkerLibraryException.class)
+                .hasMessageStartingWith(f + ":2:3: a markup declaration (<!ENTITY) is not allowed");
+    }
+
+    @Test
+    void anEndlessInputIsRefusedAtTheLimit() {
+        Path zero = Path.of("/dev/zero");
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.exists(zero));
+        long t0 = System.nanoTime();
+        assertThatThrownBy(() -> LegacyImporter.withDefaults().importFile(zero))
+                .isInstanceOf(MarkerLibraryException.class)
+                .hasMessage("/dev/zero: holds more than 4 MiB (4,194,304 bytes), the most a marker file may be: "
+                        + "is it the right file?");
+        assertThatThrownBy(() -> LegacyImporter.readIdMap(zero))
+                .isInstanceOf(MarkerLibraryException.class)
+                .hasMessage("/dev/zero: holds more than 1 MiB (1,048,576 bytes), the most an id map may be: "
+                        + "is it the right file?");
+        assertThat((System.nanoTime() - t0) / 1e9).isLessThan(10);
+    }
+
+    @Test
+    void bytesThatAreNotUtf8AreRefusedWithTheirPlace() throws Exception {
+        Path f = dir.resolve("latin.xml");
+        Files.write(f, "<MarkerLibrary>\n  <Marker><Caption>caf\u00e9</Caption>".getBytes(java.nio.charset.StandardCharsets.ISO_8859_1));
+        assertThatThrownBy(() -> LegacyImporter.withDefaults().importFile(f))
+                .isInstanceOf(MarkerLibraryException.class)
+                .hasMessage(f + ":2:23: not UTF-8 text: byte 0xE9 at offset 38");
+    }
 }

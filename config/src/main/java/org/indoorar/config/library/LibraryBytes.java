@@ -1,0 +1,110 @@
+package org.indoorar.config.library;
+
+import java.io.IOException;
+import java.nio.charset.Charset;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import org.indoorar.common.error.InputException;
+import org.indoorar.common.io.BoundedInput;
+
+/**
+ * The bytes of a marker library file, checked before any XML parser sees them: at most a stated
+ * size, not empty, UTF-8 unless the XML declaration names another encoding (the JDK's parser
+ * would print "[Fatal Error] :-1:-1: ..." on stderr and report the error without a place), and
+ * no DOCTYPE. The file is read once, so a named pipe works too.
+ */
+final class LibraryBytes {
+
+    /** Why a DOCTYPE is refused, for the message. */
+    static final String NO_DOCTYPE = "a DOCTYPE is not allowed in a marker library: DTDs and entity declarations "
+            + "are refused (an entity can read another file or grow without end)";
+
+    private static final Pattern DECLARED_ENCODING = Pattern.compile("^<\\?xml[^>]*encoding\\s*=\\s*[\"']([^\"']+)");
+
+    private LibraryBytes() {
+    }
+
+    /** Reads and checks the file. */
+    static byte[] read(Path file, int limit) throws MarkerLibraryException {
+        byte[] bytes;
+        try {
+            bytes = BoundedInput.readAllBytes(file, limit, "a marker library");
+        } catch (InputException e) {
+            throw new MarkerLibraryException(new Problem(file, e.line(), e.column(), null, e.problem()), e);
+        } catch (IOException e) {
+            throw new MarkerLibraryException(new Problem(file, 0, 0, null, "cannot be read: " + e.getMessage()), e);
+        }
+        if (bytes.length == 0) {
+            throw new MarkerLibraryException(List.of(new Problem(file, 1, 1, null,
+                    "the file is empty; a marker library is an XML file with a MarkerLibrary root element")));
+        }
+        refuseDoctype(file, text(file, bytes));
+        return bytes;
+    }
+
+    /** The file's text: UTF-8 (checked) unless the XML declaration names another encoding. */
+    private static String text(Path file, byte[] bytes) throws MarkerLibraryException {
+        int bom = bytes.length >= 3 && (bytes[0] & 0xFF) == 0xEF && (bytes[1] & 0xFF) == 0xBB
+                && (bytes[2] & 0xFF) == 0xBF ? 3 : 0;
+        String head = new String(bytes, bom, Math.min(bytes.length - bom, 200), StandardCharsets.ISO_8859_1);
+        Matcher m = DECLARED_ENCODING.matcher(head);
+        if (m.find() && !m.group(1).equalsIgnoreCase("UTF-8")) {
+            // another declared encoding: the parser decodes it; the prolog is read in that encoding
+            Charset cs;
+            try {
+                cs = Charset.forName(m.group(1));
+            } catch (IllegalArgumentException e) {
+                cs = StandardCharsets.ISO_8859_1;
+            }
+            return new String(bytes, cs);
+        }
+        try {
+            return BoundedInput.decodeUtf8(file, bytes);
+        } catch (InputException e) {
+            throw new MarkerLibraryException(List.of(new Problem(file, e.line(), e.column(), null,
+                    e.problem() + " (a marker library is UTF-8 XML)")));
+        }
+    }
+
+    /**
+     * Refuses a DOCTYPE in the prolog (the only place XML allows one), at the line and column
+     * where it starts.
+     */
+    static void refuseDoctype(Path file, String text) throws MarkerLibraryException {
+        int i = text.startsWith("\uFEFF") ? 1 : 0;
+        int n = text.length();
+        while (i < n) {
+            char c = text.charAt(i);
+            int end;
+            if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+                i++;
+                continue;
+            } else if (text.startsWith("<?", i)) {
+                end = text.indexOf("?>", i + 2);
+                end = end < 0 ? -1 : end + 2;
+            } else if (text.startsWith("<!--", i)) {
+                end = text.indexOf("-->", i + 4);
+                end = end < 0 ? -1 : end + 3;
+            } else if (text.startsWith("<!DOCTYPE", i)) {
+                int line = 1;
+                int lineStart = 0;
+                for (int k = 0; k < i; k++) {
+                    if (text.charAt(k) == '\n') {
+                        line++;
+                        lineStart = k + 1;
+                    }
+                }
+                throw new MarkerLibraryException(List.of(new Problem(file, line, i - lineStart + 1, null, NO_DOCTYPE)));
+            } else {
+                return; // the root element, or something the parser will name
+            }
+            if (end < 0) {
+                return;
+            }
+            i = end;
+        }
+    }
+}
