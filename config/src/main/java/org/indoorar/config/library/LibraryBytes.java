@@ -11,10 +11,10 @@ import org.indoorar.common.error.InputException;
 import org.indoorar.common.io.BoundedInput;
 
 /**
- * The bytes of a marker library file, checked before any XML parser sees them: at most a stated
- * size, not empty, UTF-8 unless the XML declaration names another encoding (the JDK's parser
+ * The bytes of a marker library file, read once and checked before any XML parser sees them: at
+ * most a stated size, not empty, UTF-8 unless the XML declaration names another encoding (the JDK's parser
  * would print "[Fatal Error] :-1:-1: ..." on stderr and report the error without a place), and
- * no DOCTYPE. The file is read once, so a named pipe works too.
+ * no DOCTYPE. Reading the file once makes a named pipe work too.
  */
 final class LibraryBytes {
 
@@ -27,7 +27,7 @@ final class LibraryBytes {
     private LibraryBytes() {
     }
 
-    /** Reads and checks the file. */
+    /** Reads the file, at most {@code limit} bytes; {@link #check} checks them. */
     static byte[] read(Path file, int limit) throws MarkerLibraryException {
         byte[] bytes;
         try {
@@ -37,12 +37,16 @@ final class LibraryBytes {
         } catch (IOException e) {
             throw new MarkerLibraryException(new Problem(file, 0, 0, null, "cannot be read: " + e.getMessage()), e);
         }
+        return bytes;
+    }
+
+    /** Checks the bytes of {@code file}: not empty, UTF-8 unless declared otherwise, no DOCTYPE. */
+    static void check(Path file, byte[] bytes) throws MarkerLibraryException {
         if (bytes.length == 0) {
             throw new MarkerLibraryException(List.of(new Problem(file, 1, 1, null,
                     "the file is empty; a marker library is an XML file with a MarkerLibrary root element")));
         }
         refuseDoctype(file, text(file, bytes));
-        return bytes;
     }
 
     /** The file's text: UTF-8 (checked) unless the XML declaration names another encoding. */

@@ -102,8 +102,12 @@ public final class MarkerLibraryXml {
      */
     public static MarkerLibrary load(Path file) throws MarkerLibraryException {
         checkReadable(file);
-        Path display = file;
-        byte[] bytes = LibraryBytes.read(file, MAX_FILE_BYTES);
+        return parse(file, LibraryBytes.read(file, MAX_FILE_BYTES));
+    }
+
+    /** Parses and checks the bytes of a library file; {@code display} names it in messages. */
+    static MarkerLibrary parse(Path display, byte[] bytes) throws MarkerLibraryException {
+        LibraryBytes.check(display, bytes);
         List<MarkerStart> starts = scan(display, bytes);
 
         List<Problem> problems = new ArrayList<>();

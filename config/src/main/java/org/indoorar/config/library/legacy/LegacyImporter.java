@@ -125,15 +125,26 @@ public final class LegacyImporter {
         if (Files.isDirectory(file)) {
             throw new MarkerLibraryException(List.of(new Problem(file, 0, 0, null, "is a directory, not a marker file")));
         }
-        String text;
+        byte[] bytes;
         try {
-            text = BoundedInput.readUtf8(file, MAX_FILE_BYTES, "a marker file");
+            bytes = BoundedInput.readAllBytes(file, MAX_FILE_BYTES, "a marker file");
         } catch (InputException e) {
             throw new MarkerLibraryException(new Problem(file, e.line(), e.column(), null, e.problem()), e);
         } catch (java.nio.file.NoSuchFileException e) {
             throw new MarkerLibraryException(List.of(new Problem(file, 0, 0, null, "no such file")));
         } catch (IOException e) {
             throw new MarkerLibraryException(new Problem(file, 0, 0, null, "cannot be read: " + e.getMessage()), e);
+        }
+        return importBytes(file, bytes);
+    }
+
+    /** Imports the bytes of a legacy file; {@code file} names it in messages. */
+    Result importBytes(Path file, byte[] bytes) throws MarkerLibraryException {
+        String text;
+        try {
+            text = BoundedInput.decodeUtf8(file, bytes);
+        } catch (InputException e) {
+            throw new MarkerLibraryException(new Problem(file, e.line(), e.column(), null, e.problem()), e);
         }
         if (text.isBlank()) {
             throw new MarkerLibraryException(List.of(new Problem(file, 1, 1, null, "the file is empty")));

@@ -1,0 +1,1 @@
+<?xml version="1.0"?><?pi <!DOCTYPE in a PI ?><!-- <!DOCTYPE in a comment --><MarkerLibrary/>

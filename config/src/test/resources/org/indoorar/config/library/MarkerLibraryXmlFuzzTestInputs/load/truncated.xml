@@ -1,0 +1,1 @@
+<MarkerLibrary xmlns="urn:indoorar:marker-library:2"><Marker><MarkerId>1</MarkerId>

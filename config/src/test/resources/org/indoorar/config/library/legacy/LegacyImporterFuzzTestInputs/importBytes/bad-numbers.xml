@@ -1,0 +1,1 @@
+<MarkerLibrary><Marker><MarkerId>1e10</MarkerId><MarkerId>NaN</MarkerId><PatternSideDimension>Infinity</PatternSideDimension></Marker><Marker><MarkerId>-5</MarkerId></Marker></MarkerLibrary>

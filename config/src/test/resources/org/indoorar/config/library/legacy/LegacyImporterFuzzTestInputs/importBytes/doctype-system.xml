@@ -1,0 +1,2 @@
+<!DOCTYPE MarkerLibrary SYSTEM "markers.dtd">
+<MarkerLibrary><Marker><LinkID>L</></Marker></MarkerLibrary>

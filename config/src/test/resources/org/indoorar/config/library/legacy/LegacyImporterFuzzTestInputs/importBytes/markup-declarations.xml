@@ -1,0 +1,4 @@
+<MarkerLibrary>
+  <!ENTITY x "y">
+  <![CDATA[ a > b ]]>
+</MarkerLibrary>

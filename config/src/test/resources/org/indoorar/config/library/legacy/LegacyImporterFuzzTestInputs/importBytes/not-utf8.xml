@@ -1,0 +1,1 @@
+<MarkerLibrary><Marker><Caption>café</Caption></Marker></MarkerLibrary>

@@ -1,0 +1,3 @@
+<MarkerLibrary><Marker><LinkID>L</></></></>
+<a b=c>
+<
