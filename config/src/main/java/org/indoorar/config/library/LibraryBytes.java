@@ -55,15 +55,18 @@ final class LibraryBytes {
                 && (bytes[2] & 0xFF) == 0xBF ? 3 : 0;
         String head = new String(bytes, bom, Math.min(bytes.length - bom, 200), StandardCharsets.ISO_8859_1);
         Matcher m = DECLARED_ENCODING.matcher(head);
-        if (m.find() && !m.group(1).equalsIgnoreCase("UTF-8")) {
-            // another declared encoding: the parser decodes it; the prolog is read in that encoding
+        if (m.find()) {
             Charset cs;
             try {
                 cs = Charset.forName(m.group(1));
             } catch (IllegalArgumentException e) {
-                cs = StandardCharsets.ISO_8859_1;
+                throw new MarkerLibraryException(List.of(new Problem(file, 1, 1, null, "the XML declaration names the "
+                        + "encoding '" + m.group(1) + "', which is not known (a marker library is UTF-8 XML)")));
             }
-            return new String(bytes, cs);
+            if (!cs.equals(StandardCharsets.UTF_8)) {
+                // another declared encoding: the parser decodes it; the prolog is read in that encoding
+                return new String(bytes, bom, bytes.length - bom, cs);
+            }
         }
         try {
             return BoundedInput.decodeUtf8(file, bytes);

@@ -224,6 +224,10 @@ public final class MarkerLibraryXml {
                     "not well-formed XML: " + cleanStaxMessage(e.getMessage())), e);
         } catch (IOException e) {
             throw new MarkerLibraryException(new Problem(file, 0, 0, null, "cannot be read: " + e.getMessage()), e);
+        } catch (MarkerLibraryException e) {
+            throw e;
+        } catch (RuntimeException e) {
+            throw parserFailed(file, e);
         }
         throw new MarkerLibraryException(List.of(new Problem(file, 1, 1, null, "no XML element in the file")));
     }
@@ -277,6 +281,12 @@ public final class MarkerLibraryXml {
             spf.setFeature("http://apache.org/xml/features/disallow-doctype-decl", true);
             spf.setFeature(XMLConstants.FEATURE_SECURE_PROCESSING, true);
             XMLReader reader = spf.newSAXParser().getXMLReader();
+            reader.setErrorHandler(new org.xml.sax.helpers.DefaultHandler() {
+                @Override
+                public void fatalError(org.xml.sax.SAXParseException e) throws SAXException {
+                    throw e; // reported by the unmarshaller, not printed on stderr
+                }
+            });
             InputSource source = new InputSource(in);
             source.setSystemId(file.toUri().toString());
 
@@ -305,7 +315,19 @@ public final class MarkerLibraryXml {
             return problems.isEmpty() ? result : null;
         } catch (IOException | SAXException | ParserConfigurationException | JAXBException e) {
             throw new MarkerLibraryException(new Problem(file, 0, 0, null, "cannot be read: " + rootMessage(e)), e);
+        } catch (RuntimeException e) {
+            throw parserFailed(file, e);
         }
+    }
+
+    /**
+     * The JDK's XML parser fails on some broken files with an exception of its own instead of a
+     * parse error (a DTD scanner that cannot find its message: MissingResourceException): the
+     * file is still what is wrong.
+     */
+    private static MarkerLibraryException parserFailed(Path file, RuntimeException e) {
+        return new MarkerLibraryException(new Problem(file, 0, 0, null,
+                "not well-formed XML (the XML parser gave up: " + e + ")"), e);
     }
 
     private static String markerName(XmlMarker m, int index) {

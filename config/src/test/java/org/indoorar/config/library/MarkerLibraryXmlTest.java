@@ -181,6 +181,19 @@ class MarkerLibraryXmlTest {
                 + goodMarker(1) + TAIL);
         assertThatThrownBy(() -> MarkerLibraryXml.load(plain)).isInstanceOf(MarkerLibraryException.class)
                 .hasMessage(plain + ":1:1: " + LibraryBytes.NO_DOCTYPE);
+        // a byte order mark and another declared encoding (found by fuzzing: the JDK's DTD scanner
+        // then failed with a MissingResourceException)
+        Path latin = dir.resolve("latin.xml");
+        Files.write(latin, ("\uFEFF<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n<!DOCTYPE x PUBLIC \"\" \"http://foo\"[>"
+                + "erLi\u00b2y xmln\u0000\u0000r:DICT>\n").getBytes(java.nio.charset.StandardCharsets.UTF_8));
+        assertThatThrownBy(() -> MarkerLibraryXml.load(latin)).isInstanceOf(MarkerLibraryException.class)
+                .hasMessage(latin + ":2:1: " + LibraryBytes.NO_DOCTYPE);
+    }
+
+    @Test
+    void anUnknownDeclaredEncodingIsNamed() throws Exception {
+        Problem p = onlyProblem(write(dir, "enc.xml", "<?xml version=\"1.0\" encoding=\"KLINGON-8\"?>\n<MarkerLibrary/>\n"));
+        assertThat(p.message()).contains("the encoding 'KLINGON-8', which is not known");
     }
 
     @Test
