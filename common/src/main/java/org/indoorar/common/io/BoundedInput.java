@@ -5,6 +5,7 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.nio.ByteBuffer;
 import java.nio.CharBuffer;
+import java.nio.charset.Charset;
 import java.nio.charset.CharsetDecoder;
 import java.nio.charset.CoderResult;
 import java.nio.charset.CodingErrorAction;
@@ -71,11 +72,20 @@ public final class BoundedInput {
     public static String decodeUtf8(Path file, byte[] bytes) throws InputException {
         int bom = bytes.length >= 3 && (bytes[0] & 0xFF) == 0xEF && (bytes[1] & 0xFF) == 0xBB
                 && (bytes[2] & 0xFF) == 0xBF ? 3 : 0;
-        CharsetDecoder d = StandardCharsets.UTF_8.newDecoder()
+        return decode(file, bytes, bom, StandardCharsets.UTF_8);
+    }
+
+    /**
+     * Bytes from {@code offset} as text of {@code charset}, strictly: a byte sequence that is not
+     * of that encoding is refused at its line and column, as by {@link #decodeUtf8}.
+     */
+    public static String decode(Path file, byte[] bytes, int offset, Charset charset) throws InputException {
+        CharsetDecoder d = charset.newDecoder()
                 .onMalformedInput(CodingErrorAction.REPORT)
                 .onUnmappableCharacter(CodingErrorAction.REPORT);
-        ByteBuffer in = ByteBuffer.wrap(bytes, bom, bytes.length - bom);
-        CharBuffer out = CharBuffer.allocate(bytes.length);
+        ByteBuffer in = ByteBuffer.wrap(bytes, offset, bytes.length - offset);
+        CharBuffer out = CharBuffer.allocate((int) Math.min(Integer.MAX_VALUE - 16L,
+                (long) Math.ceil((bytes.length - offset) * (double) d.maxCharsPerByte()) + 16));
         CoderResult r = d.decode(in, out, true);
         if (!r.isError()) {
             r = d.flush(out);
@@ -93,7 +103,7 @@ public final class BoundedInput {
                 }
             }
             throw new InputException(file, line, col, String.format(Locale.ROOT,
-                    "not UTF-8 text: byte 0x%02X at offset %d", bytes[bad] & 0xFF, bad));
+                    "not %s text: byte 0x%02X at offset %d", charset.name(), bytes[bad] & 0xFF, bad));
         }
         return out.flip().toString();
     }

@@ -11,10 +11,9 @@ import org.indoorar.common.error.InputException;
 import org.indoorar.common.io.BoundedInput;
 
 /**
- * The bytes of a marker library file, read once and checked before any XML parser sees them: at
- * most a stated size, not empty, UTF-8 unless the XML declaration names another encoding (the JDK's parser
- * would print "[Fatal Error] :-1:-1: ..." on stderr and report the error without a place), and
- * no DOCTYPE. Reading the file once makes a named pipe work too.
+ * The text of a marker library file, read once and checked before any XML parser sees it: at
+ * most a stated size, not empty, of its declared encoding (UTF-8 unless the XML declaration names
+ * another), and no DOCTYPE. Reading the file once makes a named pipe work too.
  */
 final class LibraryBytes {
 
@@ -27,7 +26,7 @@ final class LibraryBytes {
     private LibraryBytes() {
     }
 
-    /** Reads the file, at most {@code limit} bytes; {@link #check} checks them. */
+    /** Reads the file, at most {@code limit} bytes; {@link #text} checks them. */
     static byte[] read(Path file, int limit) throws MarkerLibraryException {
         byte[] bytes;
         try {
@@ -40,39 +39,43 @@ final class LibraryBytes {
         return bytes;
     }
 
-    /** Checks the bytes of {@code file}: not empty, UTF-8 unless declared otherwise, no DOCTYPE. */
-    static void check(Path file, byte[] bytes) throws MarkerLibraryException {
+    /**
+     * The text of {@code file}'s bytes, checked: not empty, of its declared encoding (UTF-8 unless
+     * the XML declaration names another), no DOCTYPE. The parsers are given this text, not the
+     * bytes, so they never decode (the JDK's parser prints "[Fatal Error] :-1:-1: ..." on stderr
+     * for a byte it cannot decode and reports the error without a place).
+     */
+    static String text(Path file, byte[] bytes) throws MarkerLibraryException {
         if (bytes.length == 0) {
             throw new MarkerLibraryException(List.of(new Problem(file, 1, 1, null,
                     "the file is empty; a marker library is an XML file with a MarkerLibrary root element")));
         }
-        refuseDoctype(file, text(file, bytes));
+        String text = decode(file, bytes);
+        refuseDoctype(file, text);
+        return text;
     }
 
-    /** The file's text: UTF-8 (checked) unless the XML declaration names another encoding. */
-    private static String text(Path file, byte[] bytes) throws MarkerLibraryException {
+    /** The bytes as text of the encoding the XML declaration names, UTF-8 unless it names another. */
+    private static String decode(Path file, byte[] bytes) throws MarkerLibraryException {
         int bom = bytes.length >= 3 && (bytes[0] & 0xFF) == 0xEF && (bytes[1] & 0xFF) == 0xBB
                 && (bytes[2] & 0xFF) == 0xBF ? 3 : 0;
         String head = new String(bytes, bom, Math.min(bytes.length - bom, 200), StandardCharsets.ISO_8859_1);
         Matcher m = DECLARED_ENCODING.matcher(head);
+        Charset cs = StandardCharsets.UTF_8;
         if (m.find()) {
-            Charset cs;
             try {
                 cs = Charset.forName(m.group(1));
             } catch (IllegalArgumentException e) {
                 throw new MarkerLibraryException(List.of(new Problem(file, 1, 1, null, "the XML declaration names the "
                         + "encoding '" + m.group(1) + "', which is not known (a marker library is UTF-8 XML)")));
             }
-            if (!cs.equals(StandardCharsets.UTF_8)) {
-                // another declared encoding: the parser decodes it; the prolog is read in that encoding
-                return new String(bytes, bom, bytes.length - bom, cs);
-            }
         }
         try {
-            return BoundedInput.decodeUtf8(file, bytes);
+            return BoundedInput.decode(file, bytes, bom, cs);
         } catch (InputException e) {
-            throw new MarkerLibraryException(List.of(new Problem(file, e.line(), e.column(), null,
-                    e.problem() + " (a marker library is UTF-8 XML)")));
+            throw new MarkerLibraryException(List.of(new Problem(file, e.line(), e.column(), null, e.problem()
+                    + (cs.equals(StandardCharsets.UTF_8) ? " (a marker library is UTF-8 XML)"
+                            : " (the encoding the XML declaration names)"))));
         }
     }
 

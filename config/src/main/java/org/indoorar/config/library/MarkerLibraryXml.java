@@ -6,10 +6,11 @@ import jakarta.xml.bind.Marshaller;
 import jakarta.xml.bind.Unmarshaller;
 import jakarta.xml.bind.ValidationEvent;
 import jakarta.xml.bind.ValidationEventLocator;
-import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
+import java.io.Reader;
+import java.io.StringReader;
 import java.math.BigInteger;
 import java.net.URL;
 import java.nio.file.Files;
@@ -107,11 +108,11 @@ public final class MarkerLibraryXml {
 
     /** Parses and checks the bytes of a library file; {@code display} names it in messages. */
     static MarkerLibrary parse(Path display, byte[] bytes) throws MarkerLibraryException {
-        LibraryBytes.check(display, bytes);
-        List<MarkerStart> starts = scan(display, bytes);
+        String text = LibraryBytes.text(display, bytes);
+        List<MarkerStart> starts = scan(display, text);
 
         List<Problem> problems = new ArrayList<>();
-        XmlMarkerLibrary xml = unmarshal(display, bytes, starts, problems);
+        XmlMarkerLibrary xml = unmarshal(display, text, starts, problems);
         MarkerLibrary library = xml == null ? null : toDomain(display, xml, problems);
         if (!problems.isEmpty() || library == null) {
             if (problems.isEmpty()) {
@@ -179,12 +180,12 @@ public final class MarkerLibraryXml {
      * A first pass over the file with StAX: a clear message on non-XML files and wrong roots or
      * namespaces, and the start line and id of every Marker element.
      */
-    private static List<MarkerStart> scan(Path file, byte[] bytes) throws MarkerLibraryException {
+    private static List<MarkerStart> scan(Path file, String text) throws MarkerLibraryException {
         List<MarkerStart> starts = new ArrayList<>();
         XMLInputFactory f = XMLInputFactory.newFactory();
         f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
         f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
-        try (InputStream in = new ByteArrayInputStream(bytes)) {
+        try (Reader in = new StringReader(text)) {
             XMLStreamReader r = f.createXMLStreamReader(in);
             try {
                 while (r.hasNext()) {
@@ -273,20 +274,14 @@ public final class MarkerLibraryXml {
         return found;
     }
 
-    private static XmlMarkerLibrary unmarshal(Path file, byte[] bytes, List<MarkerStart> starts, List<Problem> problems)
+    private static XmlMarkerLibrary unmarshal(Path file, String text, List<MarkerStart> starts, List<Problem> problems)
             throws MarkerLibraryException {
-        try (InputStream in = new ByteArrayInputStream(bytes)) {
+        try (Reader in = new StringReader(text)) {
             SAXParserFactory spf = SAXParserFactory.newInstance();
             spf.setNamespaceAware(true);
             spf.setFeature("http://apache.org/xml/features/disallow-doctype-decl", true);
             spf.setFeature(XMLConstants.FEATURE_SECURE_PROCESSING, true);
             XMLReader reader = spf.newSAXParser().getXMLReader();
-            reader.setErrorHandler(new org.xml.sax.helpers.DefaultHandler() {
-                @Override
-                public void fatalError(org.xml.sax.SAXParseException e) throws SAXException {
-                    throw e; // reported by the unmarshaller, not printed on stderr
-                }
-            });
             InputSource source = new InputSource(in);
             source.setSystemId(file.toUri().toString());
 

@@ -289,6 +289,20 @@ class MarkerLibraryXmlTest {
         Files.write(declared, "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n<MarkerLibrary>caf\u00e9</MarkerLibrary>\n"
                 .getBytes(java.nio.charset.StandardCharsets.ISO_8859_1));
         assertThat(onlyProblem(declared).message()).doesNotContain("not UTF-8").contains("without a namespace");
+        // a byte that is not of the declared encoding is placed too, and nothing is printed on stderr
+        Path ascii = dir.resolve("ascii.xml");
+        Files.write(ascii, "<?xml version=\"1.0\" encoding=\"US-ASCII\"?>\n<MarkerLibrary><!-- caf\u00e9 --></MarkerLibrary>\n"
+                .getBytes(java.nio.charset.StandardCharsets.ISO_8859_1));
+        try {
+            captured.reset();
+            System.setErr(new java.io.PrintStream(captured, true, java.nio.charset.StandardCharsets.UTF_8));
+            p = onlyProblem(ascii);
+        } finally {
+            System.setErr(err);
+        }
+        assertThat(captured.toString(java.nio.charset.StandardCharsets.UTF_8)).isEmpty();
+        assertThat(p.toString()).isEqualTo(ascii + ":2:24: not US-ASCII text: byte 0xE9 at offset 65 "
+                + "(the encoding the XML declaration names)");
     }
 
     @Test
