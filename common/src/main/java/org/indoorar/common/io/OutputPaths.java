@@ -11,8 +11,9 @@ import org.indoorar.common.error.InputException;
  * Refusing an output that would overwrite an input: {@code convert a.wrl a.wrl} would read the
  * model and then replace it with the conversion's output, or with nothing when the conversion
  * fails half way. A tool names what it reads and what it writes and calls
- * {@link #refuseOverwritingInputs} before it starts; an output that is an input, or two outputs
- * that are one file, are bad input.
+ * {@link #refuseOverwritingInputs} before it starts; an output that is an input, two outputs that
+ * are one file, and an output that {@link AtomicFiles} will not write (a device, a pipe, a
+ * folder) are bad input, refused before the work rather than after it.
  *
  * <p>Two paths are the same file when {@link Files#isSameFile} says so (both exist: symbolic
  * links, hard links, {@code ./a} and {@code a}); otherwise when their real paths are equal (the
@@ -38,13 +39,14 @@ public final class OutputPaths {
         return new Named(name, path);
     }
 
-    /** Refuses {@code output} when it is the same file as {@code input}. */
+    /** Refuses {@code output} when it is the same file as {@code input}, or cannot be written (see below). */
     public static void refuseOverwritingInputs(Path input, Path output) throws InputException {
         refuseOverwritingInputs(List.of(named("the input", input)), List.of(named("the output", output)));
     }
 
     /**
-     * Refuses an output that is the same file as one of the inputs, or as another output.
+     * Refuses an output that is the same file as one of the inputs, or as another output, or that
+     * is not a regular file or a new path ({@link AtomicFiles#checkTarget}).
      *
      * @throws InputException naming the output's path and the input (or output) it would overwrite
      */
@@ -54,6 +56,7 @@ public final class OutputPaths {
             if (out.path() == null) {
                 continue;
             }
+            AtomicFiles.checkTarget(out.path());
             for (Named in : inputs) {
                 if (in.path() != null && sameFile(in.path(), out.path())) {
                     throw new InputException(out.path(), what(out, "the output") + " is the same file as "

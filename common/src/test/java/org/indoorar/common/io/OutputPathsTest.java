@@ -71,4 +71,13 @@ class OutputPathsTest {
         assertThatCode(() -> OutputPaths.refuseOverwritingInputs(in, dir.resolve("in.xml.bak")))
                 .doesNotThrowAnyException();
     }
+
+    @Test
+    void anOutputThatCannotBeWrittenIsRefusedBeforeTheWork() throws Exception {
+        Path in = Files.writeString(dir.resolve("in.wrl"), "x");
+        Path folder = Files.createDirectory(dir.resolve("out.glb"));
+        assertThatThrownBy(() -> OutputPaths.refuseOverwritingInputs(in, folder))
+                .isInstanceOf(InputException.class)
+                .hasMessageStartingWith(folder + ": is a folder, not a regular file");
+    }
 }

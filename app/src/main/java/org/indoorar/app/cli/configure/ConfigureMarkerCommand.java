@@ -11,6 +11,7 @@ import org.indoorar.app.cli.UserError;
 import org.indoorar.app.cli.Vec3Converter;
 import org.indoorar.app.cli.library.Libraries;
 import org.indoorar.common.geom.Vec3;
+import org.indoorar.common.io.AtomicFiles;
 import org.indoorar.config.library.ArucoDictionary;
 import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;
@@ -86,6 +87,8 @@ public final class ConfigureMarkerCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
+        // the library is read and written back on purpose; it must be a file that can be replaced
+        AtomicFiles.checkTarget(library);
         MarkerLibrary lib;
         boolean created = !Files.exists(library);
         if (created) {

@@ -1,11 +1,15 @@
 package org.indoorar.app.cli.library;
 
+import static org.indoorar.common.io.OutputPaths.named;
+
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
+import org.indoorar.common.io.OutputPaths;
 import org.indoorar.config.library.ArucoDictionary;
 import org.indoorar.config.library.MarkerLibrary;
 import org.indoorar.config.library.MarkerLibraryException;
@@ -58,6 +62,7 @@ public final class LibraryImportLegacyCommand implements Callable<Integer> {
     public Integer call() {
         ArucoDictionary dict = ArucoDictionary.byName(dictionary)
                 .orElseThrow(() -> new UserError("unknown dictionary '" + dictionary + "'"));
+        OutputPaths.refuseOverwritingInputs(List.of(named("IN", in), named("--id-map", idMap)), List.of(named("--out", out)));
         if (Files.exists(out) && !force) {
             throw new UserError(out + ": exists already; give --force to replace it");
         }

@@ -1,16 +1,20 @@
 package org.indoorar.app.cli.render;
 
+import static org.indoorar.common.io.OutputPaths.named;
+
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.OpenGlCommand;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.common.geom.Vec3;
+import org.indoorar.common.io.OutputPaths;
 import org.indoorar.scene.graph.DisplayMode;
 import org.indoorar.scene.graph.DisplayStyle;
 import org.indoorar.scene.place.Placement;
@@ -80,6 +84,8 @@ public final class RenderCommand implements Callable<Integer>, OpenGlCommand {
         if (!Files.isRegularFile(model)) {
             throw new UserError(model + ": no such file");
         }
+        OutputPaths.refuseOverwritingInputs(List.of(named("MODEL.glb", model), named("placement", Placement.fileFor(model))),
+                List.of(named("OUT.png", out)));
         SnapshotRequest req;
         try {
             int[] wh = size(size);

@@ -59,6 +59,7 @@ public final class ConvertCommand implements Callable<Integer> {
         if (!Files.isRegularFile(in)) {
             throw new UserError(in + ": no such file");
         }
+        org.indoorar.common.io.OutputPaths.refuseOverwritingInputs(in, out);
         PrintWriter err = spec.commandLine().getErr();
         long t0 = System.nanoTime();
         ConversionReport r;

@@ -1,5 +1,7 @@
 package org.indoorar.app.cli.video;
 
+import static org.indoorar.common.io.OutputPaths.named;
+
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
@@ -12,6 +14,7 @@ import java.util.Map;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
+import org.indoorar.common.io.OutputPaths;
 import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.indoorar.tracking.camera.CharucoBoardSpec;
 import org.indoorar.tracking.camera.CharucoCalibrator;
@@ -86,10 +89,12 @@ public final class CalibrateCommand implements Callable<Integer> {
         }
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
+        List<Path> images = input.images == null ? List.of() : images(input.images);
+        OutputPaths.refuseOverwritingInputs(images.stream().map(f -> named("image", f)).toList(), List.of(named("--out", out)));
         CharucoCalibrator.Result r;
         try (CharucoCalibrator cal = new CharucoCalibrator(board)) {
             if (input.images != null) {
-                fromFolder(cal, input.images, o);
+                fromFolder(cal, images, o);
             } else {
                 fromCamera(cal, err);
             }
@@ -126,7 +131,8 @@ public final class CalibrateCommand implements Callable<Integer> {
         return ExitCodes.OK;
     }
 
-    private static void fromFolder(CharucoCalibrator cal, Path dir, PrintWriter o) {
+    /** The board's photos in the folder. */
+    private static List<Path> images(Path dir) {
         List<Path> files;
         try {
             files = ImageFolderSource.listImages(dir);
@@ -136,6 +142,10 @@ public final class CalibrateCommand implements Callable<Integer> {
         if (files.isEmpty()) {
             throw new UserError(dir + ": no images (png, jpg, bmp, tif) in the folder");
         }
+        return files;
+    }
+
+    private static void fromFolder(CharucoCalibrator cal, List<Path> files, PrintWriter o) {
         for (Path f : files) {
             Mat img = Imgcodecs.imread(f.toString());
             if (img.empty()) {

@@ -1,8 +1,11 @@
 package org.indoorar.app.cli.video;
 
+import static org.indoorar.common.io.OutputPaths.named;
+
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.Arrays;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
@@ -12,6 +15,7 @@ import org.indoorar.config.library.MarkerLibraryException;
 import org.indoorar.config.library.MarkerLibraryXml;
 import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.indoorar.common.error.InputException;
+import org.indoorar.common.io.OutputPaths;
 import org.indoorar.common.pose.PoseCsv;
 import org.indoorar.tracking.synth.CameraPath;
 import org.indoorar.tracking.synth.RenderSettings;
@@ -147,6 +151,13 @@ public final class SynthVideoCommand implements Callable<Integer> {
         if (!VideoCli.isAvi(out)) {
             throw new UserError("--out " + out + ": the video is written as an MJPEG AVI: give a name ending in .avi");
         }
+        Path truthFile = truth != null ? truth : defaultTruth(out);
+        LibraryAndPath custom = source.custom;
+        OutputPaths.refuseOverwritingInputs(
+                Arrays.asList(named("--library", custom == null ? null : custom.library),
+                        named("--trajectory", custom == null ? null : custom.trajectory), named("--camera", camera)),
+                Arrays.asList(named("--out", out), named(truth != null ? "--truth" : "truth (beside --out)", truthFile),
+                        named("--library-out", libraryOut), named("--camera-out", cameraOut)));
         int[] wh = VideoCli.size("--size", size);
         CameraIntrinsics k;
         if (camera != null) {
@@ -191,7 +202,6 @@ public final class SynthVideoCommand implements Callable<Integer> {
             video = new SyntheticVideo(source.custom.trajectory.getFileName().toString(),
                     new SyntheticRenderer(scene, k, rs), path, fps);
         }
-        Path truthFile = truth != null ? truth : defaultTruth(out);
         PrintWriter err = spec.commandLine().getErr();
         PrintWriter o = spec.commandLine().getOut();
         int n = video.frameCount();
