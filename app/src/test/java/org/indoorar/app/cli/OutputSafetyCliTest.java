@@ -227,7 +227,7 @@ class OutputSafetyCliTest {
         long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(120);
         while (System.nanoTime() < end && p.isAlive()) {
             try (Stream<Path> files = Files.list(dir)) {
-                List<Path> parts = files.filter(f -> f.getFileName().toString().matches("\\.walk-\\d+-\\d+\\.part\\.avi"))
+                List<Path> parts = files.filter(f -> f.getFileName().toString().matches("\\.walk-[\\d-]+\\.part\\.avi"))
                         .filter(f -> f.toFile().length() > 0).toList();
                 if (!parts.isEmpty()) {
                     return parts.get(0);
