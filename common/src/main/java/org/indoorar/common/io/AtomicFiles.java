@@ -216,6 +216,8 @@ public final class AtomicFiles {
                 }
             }
         }
+        // a caller that deleted its temporary file itself leaves its name here: forget those
+        LIVE.removeIf(p -> !Files.exists(p, LinkOption.NOFOLLOW_LINKS));
         LIVE.add(temp);
         if (shuttingDown) {
             discard(temp);
