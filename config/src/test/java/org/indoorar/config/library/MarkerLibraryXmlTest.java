@@ -165,6 +165,81 @@ class MarkerLibraryXmlTest {
         assertThat(p.message()).contains("the file is empty");
     }
 
+    // ------------------------------------------------------------ hostile files
+
+    @Test
+    void aDoctypeIsRefusedWhereItStarts() throws Exception {
+        String entity = "<?xml version=\"1.0\"?>\n<!-- a comment -->\n  <!DOCTYPE MarkerLibrary [ <!ENTITY x SYSTEM "
+                + "\"file:///etc/passwd\"> ]>\n" + HEAD.substring(HEAD.indexOf('\n') + 1) + goodMarker(1)
+                        .replace("Room 1", "&x;") + TAIL;
+        Problem p = onlyProblem(write(dir, "xxe.xml", entity));
+        assertThat(p.line()).isEqualTo(3);
+        assertThat(p.column()).isEqualTo(3);
+        assertThat(p.message()).startsWith("a DOCTYPE is not allowed in a marker library");
+        // without an internal subset, and with a byte order mark before it
+        Path plain = write(dir, "dtd.xml", "\uFEFF<!DOCTYPE MarkerLibrary SYSTEM \"lib.dtd\">\n" + HEAD.substring(HEAD.indexOf('\n') + 1)
+                + goodMarker(1) + TAIL);
+        assertThatThrownBy(() -> MarkerLibraryXml.load(plain)).isInstanceOf(MarkerLibraryException.class)
+                .hasMessage(plain + ":1:1: " + LibraryBytes.NO_DOCTYPE);
+        // a byte order mark and another declared encoding (found by fuzzing: the JDK's DTD scanner
+        // then failed with a MissingResourceException)
+        Path latin = dir.resolve("latin.xml");
+        Files.write(latin, ("\uFEFF<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n<!DOCTYPE x PUBLIC \"\" \"http://foo\"[>"
+                + "erLi\u00b2y xmln\u0000\u0000r:DICT>\n").getBytes(java.nio.charset.StandardCharsets.UTF_8));
+        assertThatThrownBy(() -> MarkerLibraryXml.load(latin)).isInstanceOf(MarkerLibraryException.class)
+                .hasMessage(latin + ":2:1: " + LibraryBytes.NO_DOCTYPE);
+    }
+
+    @Test
+    void anUnknownDeclaredEncodingIsNamed() throws Exception {
+        Problem p = onlyProblem(write(dir, "enc.xml", "<?xml version=\"1.0\" encoding=\"KLINGON-8\"?>\n<MarkerLibrary/>\n"));
+        assertThat(p.message()).contains("the encoding 'KLINGON-8', which is not known");
+    }
+
+    @Test
+    void anEndlessInputIsRefusedAtTheLimit() {
+        Path zero = Path.of("/dev/zero");
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.exists(zero));
+        assertThatThrownBy(() -> MarkerLibraryXml.load(zero)).isInstanceOf(MarkerLibraryException.class)
+                .hasMessage("/dev/zero: holds more than 4 MiB (4,194,304 bytes), the most a marker library may be: "
+                        + "is it the right file?");
+    }
+
+    @Test
+    void aFileOverTheLimitIsRefusedBeforeItIsRead() throws Exception {
+        Path big = dir.resolve("big.xml");
+        try (var out = Files.newOutputStream(big)) {
+            out.write(HEAD.getBytes(java.nio.charset.StandardCharsets.UTF_8));
+            byte[] note = ("<!--" + "x".repeat(1 << 16) + "-->\n").getBytes(java.nio.charset.StandardCharsets.UTF_8);
+            for (int i = 0; i < 70; i++) {
+                out.write(note);
+            }
+            out.write(TAIL.getBytes(java.nio.charset.StandardCharsets.UTF_8));
+        }
+        Problem p = onlyProblem(big);
+        assertThat(p.message()).startsWith("is 4.4 MiB (").endsWith("a marker library may be at most 4 MiB: is it the right file?");
+    }
+
+    @Test
+    void aNamedPipeIsReadOnce() throws Exception {
+        Path fifo = dir.resolve("pipe.xml");
+        Process mk = new ProcessBuilder("mkfifo", fifo.toString()).start();
+        org.junit.jupiter.api.Assumptions.assumeTrue(mk.waitFor() == 0, "no mkfifo");
+        Path good = write(dir, "good.xml", HEAD + goodMarker(4) + TAIL);
+        Process cat = new ProcessBuilder("sh", "-c", "cat '" + good + "' > '" + fifo + "'").start();
+        try {
+            assertThat(MarkerLibraryXml.load(fifo).get(0).markerId()).isEqualTo(4);
+        } finally {
+            cat.destroyForcibly().waitFor();
+        }
+    }
+
+    @Test
+    void devNullIsAnEmptyFile() {
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.exists(Path.of("/dev/null")));
+        assertThat(onlyProblem(Path.of("/dev/null")).message()).contains("the file is empty");
+    }
+
     // ------------------------------------------------------------ bad XML and schema
 
     @Test
@@ -214,6 +289,20 @@ class MarkerLibraryXmlTest {
         Files.write(declared, "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n<MarkerLibrary>caf\u00e9</MarkerLibrary>\n"
                 .getBytes(java.nio.charset.StandardCharsets.ISO_8859_1));
         assertThat(onlyProblem(declared).message()).doesNotContain("not UTF-8").contains("without a namespace");
+        // a byte that is not of the declared encoding is placed too, and nothing is printed on stderr
+        Path ascii = dir.resolve("ascii.xml");
+        Files.write(ascii, "<?xml version=\"1.0\" encoding=\"US-ASCII\"?>\n<MarkerLibrary><!-- caf\u00e9 --></MarkerLibrary>\n"
+                .getBytes(java.nio.charset.StandardCharsets.ISO_8859_1));
+        try {
+            captured.reset();
+            System.setErr(new java.io.PrintStream(captured, true, java.nio.charset.StandardCharsets.UTF_8));
+            p = onlyProblem(ascii);
+        } finally {
+            System.setErr(err);
+        }
+        assertThat(captured.toString(java.nio.charset.StandardCharsets.UTF_8)).isEmpty();
+        assertThat(p.toString()).isEqualTo(ascii + ":2:24: not US-ASCII text: byte 0xE9 at offset 65 "
+                + "(the encoding the XML declaration names)");
     }
 
     @Test
