@@ -113,7 +113,7 @@ class SceneCliTest {
         CliRun r = CliRun.of("model", "place", model.toString(), "--model-a", "0,0,0", "--model-b", "1,0,0",
                 "--world-a", "0,0,0", "--world-b", "1,0,0");
         assertThat(r.exitCode()).as(r.err()).isEqualTo(2);
-        assertThat(r.err()).contains("d.glb.placement: cannot write");
+        assertThat(r.err()).contains("d.glb.placement: is a folder, not a regular file");
     }
 
     @Test
