@@ -140,14 +140,24 @@ public final class GisBenchmark {
         }
     }
 
+    /** The generated file: it is ours, so a bad-input error reading it is a bug of the generator. */
+    private static FeatureLayer readBack(Path file) throws IOException {
+        try {
+            return GeoJsonLayers.read(file);
+        } catch (GisDataException e) {
+            throw new IllegalStateException("the generated data did not read back: " + e.getMessage(), e);
+        }
+    }
+
     /**
      * Runs the benchmark in {@code workDir} (the generated GeoJSON is written there and left for
      * inspection; the map is written as {@code gis-bench-map.png}).
      *
      * @param progress receives one line per stage (for stderr)
+     * @throws IllegalStateException when the generated data does not read back (a bug, not bad input)
      */
     public static Result run(int footprints, int runs, int mapSize, Path workDir, Consumer<String> progress)
-            throws IOException, GisDataException {
+            throws IOException {
         Files.createDirectories(workDir);
         Path file = workDir.resolve("gis-bench-footprints.geojson");
         progress.accept("generating " + footprints + " footprints");
@@ -168,7 +178,7 @@ public final class GisBenchmark {
             progress.accept(r < 0 ? "warm-up" : "run " + (r + 1) + " of " + runs);
             long c0 = cpuTimes ? cpu.getCurrentThreadCpuTime() : 0;
             long t0 = System.nanoTime();
-            FeatureLayer layer = GeoJsonLayers.read(file);
+            FeatureLayer layer = readBack(file);
             long t1 = System.nanoTime();
             FeatureLayer site = layer.transformedTo(Crs.MTM8);
             long t2 = System.nanoTime();

@@ -5,11 +5,16 @@ import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.core.JsonToken;
+import com.fasterxml.jackson.core.StreamReadConstraints;
+import com.fasterxml.jackson.core.StreamReadFeature;
+import com.fasterxml.jackson.core.exc.StreamConstraintsException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Iterator;
@@ -19,13 +24,8 @@ import java.util.List;
 import java.util.Map;
 import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.crs.Crs;
-import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
-import org.locationtech.jts.geom.LineString;
-import org.locationtech.jts.geom.LinearRing;
-import org.locationtech.jts.geom.Point;
-import org.locationtech.jts.geom.Polygon;
 
 /**
  * Reads a GeoJSON file (a FeatureCollection, a single Feature or a bare geometry) as one layer.
@@ -36,13 +36,27 @@ import org.locationtech.jts.geom.Polygon;
  *
  * <p>A syntax error fails the whole read with file, line and column. A feature whose geometry is
  * malformed (a ring with too few positions, a position that is not numbers) is left out and
- * reported with its line; an invalid polygon is repaired (see {@link LayerIssue}).
+ * reported with its line; an invalid polygon is repaired within a {@link RepairBudget} (see
+ * {@link LayerIssue}).
+ *
+ * <p>Limits: a file of at most {@link #MAX_BYTES} (256 MiB; the 58 Concordia footprints are
+ * 80 KB, a whole city's buildings some hundreds of MB) is read, from a regular file or a stream
+ * such as a FIFO, which is read no further than the limit; JSON nests at most {@link #MAX_DEPTH}
+ * levels (a GeoJSON polygon needs about 8), so no input reaches the stack's depth. Past either,
+ * the read fails with a {@link GisDataException} that states the limit.
  */
 public final class GeoJsonLayers {
 
+    /** The largest GeoJSON input read, bytes: 256 MiB. */
+    public static final long MAX_BYTES = 256L << 20;
+    /** The deepest JSON nesting read: arrays and objects 100 levels deep. */
+    public static final int MAX_DEPTH = 100;
+
     /** Fast (still correctly rounded) double parsing: coordinates are most of a GeoJSON file. */
     private static final JsonFactory JSON = JsonFactory.builder()
-            .enable(com.fasterxml.jackson.core.StreamReadFeature.USE_FAST_DOUBLE_PARSER).build();
+            .enable(StreamReadFeature.USE_FAST_DOUBLE_PARSER)
+            .streamReadConstraints(StreamReadConstraints.builder().maxNestingDepth(MAX_DEPTH).build())
+            .build();
     private static final ObjectMapper MAPPER = new ObjectMapper(JSON);
     static final GeometryFactory GEOMETRY = new GeometryFactory();
 
@@ -51,87 +65,136 @@ public final class GeoJsonLayers {
 
     /** Reads the file as one layer named by its {@code name} member, else the file name. */
     public static FeatureLayer read(Path file) throws IOException, GisDataException {
+        return read(file, MAX_BYTES, new RepairBudget());
+    }
+
+    /** {@link #read(Path)} with another size limit and repair budget (tests). */
+    static FeatureLayer read(Path file, long maxBytes, RepairBudget budget) throws IOException, GisDataException {
+        if (Files.isDirectory(file)) {
+            throw new GisDataException(file, "is a folder, not a GeoJSON file");
+        }
+        if (Files.isRegularFile(file) && Files.size(file) > maxBytes) {
+            throw new GisDataException(file, tooLarge(maxBytes) + " (the file has " + Files.size(file) + " bytes)");
+        }
+        InputStream in;
+        try {
+            in = Files.newInputStream(file);
+        } catch (NoSuchFileException e) {
+            throw new GisDataException(file, "no such file");
+        }
+        try (BoundedInput bounded = new BoundedInput(in, maxBytes); JsonParser p = JSON.createParser(bounded)) {
+            p.setCodec(MAPPER);
+            try {
+                return parse(p, file, budget);
+            } catch (StreamConstraintsException e) {
+                JsonLocation loc = p.currentLocation();
+                String what = p.getParsingContext() != null && p.getParsingContext().getNestingDepth() >= MAX_DEPTH
+                        ? "JSON nested deeper than " + MAX_DEPTH + " levels, the reader's limit (GeoJSON needs about 8)"
+                        : "not valid JSON: " + e.getOriginalMessage();
+                throw new GisDataException(file, loc.getLineNr(), loc.getColumnNr(), what, e);
+            } catch (JsonProcessingException e) {
+                JsonLocation loc = e.getLocation() != null ? e.getLocation() : p.currentLocation();
+                throw new GisDataException(file, loc.getLineNr(), loc.getColumnNr(),
+                        "not valid JSON: " + jsonProblem(e), e);
+            }
+        } catch (BoundedInput.LimitReached e) {
+            throw new GisDataException(file, tooLarge(maxBytes) + " (stopped reading there)", e);
+        }
+    }
+
+    private static String tooLarge(long maxBytes) {
+        return "larger than " + mib(maxBytes) + ", the limit for a GeoJSON file";
+    }
+
+    private static String mib(long bytes) {
+        return bytes % (1L << 20) == 0 ? (bytes >> 20) + " MiB" : bytes + " bytes";
+    }
+
+    /** Jackson's message without its advice to the programmer (which parser feature to enable). */
+    private static String jsonProblem(JsonProcessingException e) {
+        String m = String.valueOf(e.getOriginalMessage());
+        int hint = m.indexOf(": enable `JsonReadFeature");
+        if (hint < 0) {
+            hint = m.indexOf(": enable `JsonParser.Feature");
+        }
+        return hint < 0 ? m : m.substring(0, hint) + " (JSON has no NaN, Infinity or such tokens)";
+    }
+
+    private static FeatureLayer parse(JsonParser p, Path file, RepairBudget budget) throws IOException {
         String source = file.getFileName().toString();
         String name = null;
         Crs crs = Crs.WGS84;
         List<Feature> features = new ArrayList<>();
         List<LayerIssue> issues = new ArrayList<>();
         LinkedHashSet<String> attributeNames = new LinkedHashSet<>();
-        String layerName = source.replaceFirst("\\.(geo)?json$", "");
-        try (InputStream in = Files.newInputStream(file); JsonParser p = JSON.createParser(in)) {
-            p.setCodec(MAPPER);
-            if (p.nextToken() != JsonToken.START_OBJECT) {
-                throw bad(source, p.currentLocation(), "a GeoJSON file must hold a JSON object");
-            }
-            String type = null;
-            List<PendingFeature> pending = new ArrayList<>();
-            JsonNode bareGeometry = null;
-            JsonLocation start = p.currentLocation();
-            ObjectNodeBuffer top = new ObjectNodeBuffer();
-            while (p.nextToken() == JsonToken.FIELD_NAME) {
-                String field = p.currentName();
-                p.nextToken();
-                switch (field) {
-                    case "type" -> type = p.getValueAsString();
-                    case "name" -> name = p.getValueAsString();
-                    case "crs" -> crs = legacyCrs(source, p.currentLocation(), p.readValueAsTree());
-                    case "features" -> {
-                        if (p.currentToken() != JsonToken.START_ARRAY) {
-                            throw bad(source, p.currentLocation(), "'features' must be an array");
-                        }
-                        while (p.nextToken() != JsonToken.END_ARRAY) {
-                            int line = p.currentLocation().getLineNr();
-                            JsonNode node = p.readValueAsTree();
-                            pending.add(new PendingFeature(node, line));
+        String fileLayerName = source.replaceFirst("\\.(geo)?json$", "");
+        if (p.nextToken() != JsonToken.START_OBJECT) {
+            throw bad(file, p.currentLocation(), "a GeoJSON file must hold a JSON object");
+        }
+        String type = null;
+        JsonLocation start = p.currentLocation();
+        ObjectNodeBuffer top = new ObjectNodeBuffer();
+        // Features are converted as they stream past (one feature's tree in memory at a time); the
+        // layer's name may come after them, so their issues are renamed at the end.
+        int index = 0;
+        while (p.nextToken() == JsonToken.FIELD_NAME) {
+            String field = p.currentName();
+            p.nextToken();
+            switch (field) {
+                case "type" -> type = p.getValueAsString();
+                case "name" -> name = p.getValueAsString();
+                case "crs" -> crs = legacyCrs(file, p.currentLocation(), p.readValueAsTree());
+                case "features" -> {
+                    if (p.currentToken() != JsonToken.START_ARRAY) {
+                        throw bad(file, p.currentLocation(), "'features' must be an array");
+                    }
+                    while (p.nextToken() != JsonToken.END_ARRAY) {
+                        int line = p.currentLocation().getLineNr();
+                        JsonNode node = p.readValueAsTree();
+                        Feature f = feature(node, line, ++index, source, fileLayerName, issues, budget);
+                        if (f != null) {
+                            features.add(f);
+                            attributeNames.addAll(f.attributes().keySet());
                         }
                     }
-                    default -> top.put(field, p.readValueAsTree());
                 }
+                default -> top.put(field, p.readValueAsTree());
             }
-            if (type == null) {
-                throw bad(source, start, "no 'type' member: not GeoJSON");
-            }
-            switch (type) {
-                case "FeatureCollection" -> { }
-                case "Feature" -> {
-                    top.put("type", MAPPER.getNodeFactory().textNode("Feature"));
-                    pending.add(new PendingFeature(top.toNode(MAPPER), start.getLineNr()));
-                }
-                default -> {
-                    top.put("type", MAPPER.getNodeFactory().textNode(type));
-                    bareGeometry = top.toNode(MAPPER);
-                }
-            }
-            String layer = name != null ? name : layerName;
-            if (bareGeometry != null) {
-                try {
-                    Geometry g = GeometryCodec.fromGeoJson(bareGeometry);
-                    g = GeometryRepair.checked(g, source, layer, "#1", issues);
-                    if (g != null) {
-                        features.add(new Feature("#1", g, Map.of()));
-                    }
-                } catch (IllegalArgumentException e) {
-                    throw bad(source, start, e.getMessage());
-                }
-            }
-            int index = 0;
-            for (PendingFeature pf : pending) {
-                index++;
-                Feature f = feature(pf, index, source, layer, issues);
+        }
+        if (type == null) {
+            throw bad(file, start, "no 'type' member: not GeoJSON");
+        }
+        switch (type) {
+            case "FeatureCollection" -> { }
+            case "Feature" -> {
+                top.put("type", MAPPER.getNodeFactory().textNode("Feature"));
+                Feature f = feature(top.toNode(MAPPER), start.getLineNr(), ++index, source, fileLayerName, issues, budget);
                 if (f != null) {
                     features.add(f);
                     attributeNames.addAll(f.attributes().keySet());
                 }
             }
-            return new FeatureLayer(source, layer, crs, new ArrayList<>(attributeNames), features, issues);
-        } catch (JsonProcessingException e) {
-            JsonLocation loc = e.getLocation();
-            throw new GisDataException(source + ":" + (loc == null ? "?" : loc.getLineNr() + ":" + loc.getColumnNr())
-                    + ": not valid JSON: " + e.getOriginalMessage(), e);
+            default -> {
+                top.put("type", MAPPER.getNodeFactory().textNode(type));
+                JsonNode bareGeometry = top.toNode(MAPPER);
+                List<LayerIssue> bareIssues = new ArrayList<>();
+                try {
+                    Geometry g = GeoJsonGeometry.fromGeoJson(bareGeometry);
+                    g = GeometryRepair.checked(g, source, fileLayerName, "#1", bareIssues, budget);
+                    if (g != null) {
+                        features.add(0, new Feature("#1", g, Map.of()));
+                    }
+                } catch (IllegalArgumentException e) {
+                    throw bad(file, start, e.getMessage());
+                }
+                issues.addAll(0, bareIssues);
+            }
         }
-    }
-
-    private record PendingFeature(JsonNode node, int line) {
+        String layer = name != null ? name : fileLayerName;
+        if (!layer.equals(fileLayerName)) {
+            issues.replaceAll(i -> new LayerIssue(i.source(), layer, i.featureId(), i.severity(), i.message()));
+        }
+        return new FeatureLayer(source, layer, crs, new ArrayList<>(attributeNames), features, issues);
     }
 
     /** Keeps the members of a top-level object that are not handled while streaming. */
@@ -149,14 +212,66 @@ public final class GeoJsonLayers {
         }
     }
 
-    private static Feature feature(PendingFeature pf, int index, String source, String layer, List<LayerIssue> issues) {
-        JsonNode n = pf.node();
+    /** Reads no more than a limit, then fails, so an endless stream (a FIFO, a device) ends. */
+    private static final class BoundedInput extends FilterInputStream {
+        /** The limit was reached; never leaves this class's reader. */
+        static final class LimitReached extends IOException {
+            private static final long serialVersionUID = 1L;
+
+            LimitReached(long limit) {
+                super("more than " + limit + " bytes");
+            }
+        }
+
+        private final long limit;
+        private long count;
+
+        BoundedInput(InputStream in, long limit) {
+            super(in);
+            this.limit = limit;
+        }
+
+        @Override
+        public int read() throws IOException {
+            int b = super.read();
+            if (b >= 0) {
+                counted(1);
+            }
+            return b;
+        }
+
+        @Override
+        public int read(byte[] b, int off, int len) throws IOException {
+            int n = super.read(b, off, (int) Math.min(len, limit - count + 1));
+            if (n > 0) {
+                counted(n);
+            }
+            return n;
+        }
+
+        @Override
+        public long skip(long n) throws IOException {
+            long k = super.skip(Math.min(n, limit - count + 1));
+            counted(k);
+            return k;
+        }
+
+        private void counted(long n) throws LimitReached {
+            count += n;
+            if (count > limit) {
+                throw new LimitReached(limit);
+            }
+        }
+    }
+
+    private static Feature feature(JsonNode n, int line, int index, String source, String layer, List<LayerIssue> issues,
+                                   RepairBudget budget) {
         String id = "#" + index;
         JsonNode idNode = n.get("id");
         if (idNode != null && !idNode.isNull()) {
             id = idNode.asText();
         }
-        String where = " (line " + pf.line() + ")";
+        String where = " (line " + line + ")";
         if (!n.isObject() || !"Feature".equals(n.path("type").asText())) {
             issues.add(new LayerIssue(source, layer, id, LayerIssue.Severity.LEFT_OUT,
                     "not a Feature object" + where));
@@ -175,12 +290,12 @@ public final class GeoJsonLayers {
         Geometry g = null;
         if (gn != null && !gn.isNull()) {
             try {
-                g = GeometryCodec.fromGeoJson(gn);
+                g = GeoJsonGeometry.fromGeoJson(gn);
             } catch (IllegalArgumentException e) {
                 issues.add(new LayerIssue(source, layer, id, LayerIssue.Severity.LEFT_OUT, e.getMessage() + where));
                 return null;
             }
-            g = GeometryRepair.checked(g, source, layer, id, issues);
+            g = GeometryRepair.checked(g, source, layer, id, issues, budget);
             if (g == null) {
                 return null;
             }
@@ -241,7 +356,7 @@ public final class GeoJsonLayers {
                     if (f.geometry() == null) {
                         g.writeNull();
                     } else {
-                        GeometryCodec.toGeoJson(f.geometry(), g);
+                        GeoJsonGeometry.toGeoJson(f.geometry(), g);
                     }
                     g.writeEndObject();
                 }
@@ -270,193 +385,23 @@ public final class GeoJsonLayers {
         return v.toString();
     }
 
-    private static Crs legacyCrs(String source, JsonLocation loc, JsonNode crs) throws GisDataException {
+    private static Crs legacyCrs(Path file, JsonLocation loc, JsonNode crs) throws GisDataException {
         if (crs == null || crs.isNull()) {
             return Crs.WGS84;
         }
         String name = crs.path("properties").path("name").textValue();
         if (!"name".equals(crs.path("type").asText()) || name == null) {
-            throw bad(source, loc, "unsupported 'crs' member " + crs
+            throw bad(file, loc, "unsupported 'crs' member " + crs
                     + " (only {\"type\": \"name\", \"properties\": {\"name\": \"EPSG:<code>\"}} is understood)");
         }
         try {
             return Crs.parse(name);
         } catch (IllegalArgumentException e) {
-            throw bad(source, loc, e.getMessage());
+            throw bad(file, loc, e.getMessage());
         }
     }
 
-    private static GisDataException bad(String source, JsonLocation loc, String message) {
-        return new GisDataException(source + ":" + loc.getLineNr() + ":" + loc.getColumnNr() + ": " + message);
-    }
-
-    /** GeoJSON geometry objects to and from JTS geometries. */
-    static final class GeometryCodec {
-        private GeometryCodec() {
-        }
-
-        static void toGeoJson(Geometry geom, com.fasterxml.jackson.core.JsonGenerator g) throws IOException {
-            g.writeStartObject();
-            String type = geom.getGeometryType();
-            g.writeStringField("type", type);
-            if (geom instanceof org.locationtech.jts.geom.GeometryCollection
-                    && !(geom instanceof org.locationtech.jts.geom.MultiPoint)
-                    && !(geom instanceof org.locationtech.jts.geom.MultiLineString)
-                    && !(geom instanceof org.locationtech.jts.geom.MultiPolygon)) {
-                g.writeArrayFieldStart("geometries");
-                for (int i = 0; i < geom.getNumGeometries(); i++) {
-                    toGeoJson(geom.getGeometryN(i), g);
-                }
-                g.writeEndArray();
-            } else {
-                g.writeFieldName("coordinates");
-                coordinates(geom, g);
-            }
-            g.writeEndObject();
-        }
-
-        private static void coordinates(Geometry geom, com.fasterxml.jackson.core.JsonGenerator g) throws IOException {
-            if (geom instanceof Point p) {
-                position(p.getCoordinate(), g);
-            } else if (geom instanceof LineString l) {
-                positions(l.getCoordinates(), g);
-            } else if (geom instanceof Polygon p) {
-                g.writeStartArray();
-                if (!p.isEmpty()) {
-                    positions(p.getExteriorRing().getCoordinates(), g);
-                    for (int i = 0; i < p.getNumInteriorRing(); i++) {
-                        positions(p.getInteriorRingN(i).getCoordinates(), g);
-                    }
-                }
-                g.writeEndArray();
-            } else {
-                g.writeStartArray();
-                for (int i = 0; i < geom.getNumGeometries(); i++) {
-                    coordinates(geom.getGeometryN(i), g);
-                }
-                g.writeEndArray();
-            }
-        }
-
-        private static void positions(Coordinate[] cs, com.fasterxml.jackson.core.JsonGenerator g) throws IOException {
-            g.writeStartArray();
-            for (Coordinate c : cs) {
-                position(c, g);
-            }
-            g.writeEndArray();
-        }
-
-        private static void position(Coordinate c, com.fasterxml.jackson.core.JsonGenerator g) throws IOException {
-            g.writeStartArray();
-            if (c != null) {
-                g.writeNumber(c.x);
-                g.writeNumber(c.y);
-                if (!Double.isNaN(c.getZ())) {
-                    g.writeNumber(c.getZ());
-                }
-            }
-            g.writeEndArray();
-        }
-
-        static Geometry fromGeoJson(JsonNode g) {
-            String type = java.util.Objects.toString(g.path("type").textValue(), "");
-            if (type.equals("GeometryCollection")) {
-                JsonNode gs = g.get("geometries");
-                if (gs == null || !gs.isArray()) {
-                    throw new IllegalArgumentException("GeometryCollection without a 'geometries' array");
-                }
-                Geometry[] parts = new Geometry[gs.size()];
-                for (int i = 0; i < parts.length; i++) {
-                    parts[i] = fromGeoJson(gs.get(i));
-                }
-                return GEOMETRY.createGeometryCollection(parts);
-            }
-            JsonNode c = g.get("coordinates");
-            if (c == null || !c.isArray()) {
-                throw new IllegalArgumentException(type.isEmpty() ? "geometry without a 'type'"
-                        : type + " without a 'coordinates' array");
-            }
-            return switch (type) {
-                case "Point" -> GEOMETRY.createPoint(position(c, type));
-                case "MultiPoint" -> {
-                    Point[] pts = new Point[c.size()];
-                    for (int i = 0; i < pts.length; i++) {
-                        pts[i] = GEOMETRY.createPoint(position(c.get(i), type));
-                    }
-                    yield GEOMETRY.createMultiPoint(pts);
-                }
-                case "LineString" -> line(c, type);
-                case "MultiLineString" -> {
-                    LineString[] ls = new LineString[c.size()];
-                    for (int i = 0; i < ls.length; i++) {
-                        ls[i] = line(c.get(i), type + " part " + (i + 1));
-                    }
-                    yield GEOMETRY.createMultiLineString(ls);
-                }
-                case "Polygon" -> polygon(c, type);
-                case "MultiPolygon" -> {
-                    Polygon[] ps = new Polygon[c.size()];
-                    for (int i = 0; i < ps.length; i++) {
-                        ps[i] = polygon(c.get(i), type + " part " + (i + 1));
-                    }
-                    yield GEOMETRY.createMultiPolygon(ps);
-                }
-                default -> throw new IllegalArgumentException("unknown geometry type '" + type + "'");
-            };
-        }
-
-        private static Coordinate position(JsonNode p, String what) {
-            if (!p.isArray() || p.size() < 2 || !p.get(0).isNumber() || !p.get(1).isNumber()) {
-                throw new IllegalArgumentException(what + ": position " + p + " is not [x, y] or [x, y, z] numbers");
-            }
-            if (p.size() >= 3 && p.get(2).isNumber()) {
-                return new Coordinate(p.get(0).doubleValue(), p.get(1).doubleValue(), p.get(2).doubleValue());
-            }
-            return new Coordinate(p.get(0).doubleValue(), p.get(1).doubleValue());
-        }
-
-        private static Coordinate[] positions(JsonNode a, String what) {
-            if (!a.isArray()) {
-                throw new IllegalArgumentException(what + ": " + a + " is not an array of positions");
-            }
-            Coordinate[] cs = new Coordinate[a.size()];
-            for (int i = 0; i < cs.length; i++) {
-                cs[i] = position(a.get(i), what);
-            }
-            return cs;
-        }
-
-        private static LineString line(JsonNode a, String what) {
-            Coordinate[] cs = positions(a, what);
-            if (cs.length == 1) {
-                throw new IllegalArgumentException(what + " has 1 position; a line needs at least 2");
-            }
-            return GEOMETRY.createLineString(cs);
-        }
-
-        private static Polygon polygon(JsonNode rings, String what) {
-            if (rings.size() == 0) {
-                return GEOMETRY.createPolygon();
-            }
-            LinearRing shell = ring(rings.get(0), what + " outer ring");
-            LinearRing[] holes = new LinearRing[rings.size() - 1];
-            for (int i = 1; i < rings.size(); i++) {
-                holes[i - 1] = ring(rings.get(i), what + " hole " + i);
-            }
-            return GEOMETRY.createPolygon(shell, holes);
-        }
-
-        private static LinearRing ring(JsonNode a, String what) {
-            Coordinate[] cs = positions(a, what);
-            if (cs.length < 4) {
-                throw new IllegalArgumentException(what + " has " + cs.length
-                        + " positions; a closed ring needs at least 4");
-            }
-            if (!cs[0].equals2D(cs[cs.length - 1])) {
-                throw new IllegalArgumentException(what + " is not closed: first position " + cs[0]
-                        + " differs from last " + cs[cs.length - 1]);
-            }
-            return GEOMETRY.createLinearRing(cs);
-        }
+    private static GisDataException bad(Path file, JsonLocation loc, String message) {
+        return new GisDataException(file, loc.getLineNr(), loc.getColumnNr(), message);
     }
 }

@@ -1,9 +1,14 @@
 package org.indoorar.gis.layer;
 
 import java.io.IOException;
+import java.io.InputStream;
+import java.nio.ByteBuffer;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.sql.SQLException;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
@@ -25,6 +30,7 @@ import mil.nga.geopackage.features.user.FeatureResultSet;
 import mil.nga.geopackage.features.user.FeatureRow;
 import mil.nga.geopackage.geom.GeoPackageGeometryData;
 import mil.nga.geopackage.srs.SpatialReferenceSystem;
+import mil.nga.geopackage.validate.GeoPackageValidate;
 import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.crs.Crs;
 import org.locationtech.jts.geom.Geometry;
@@ -36,8 +42,26 @@ import org.locationtech.jts.io.WKBReader;
  * GeoPackage library. Each feature table is a layer; its CRS comes from the table's spatial
  * reference system ({@code organization}, {@code organization_coordsys_id}); feature ids are the
  * primary keys. Coordinates are doubles, z kept when present.
+ *
+ * <p>Before SQLite opens it, a file is checked to be a regular file that starts with an SQLite
+ * header and is as long as its header says (an empty, truncated or foreign file is named as
+ * such, and a FIFO is never opened); once open, it must have a GeoPackage's tables. A failure of
+ * SQLite while reading (a corrupt page) is a {@link GisDataException} naming the file, as is a
+ * file whose features hold more than {@link #MAX_GEOMETRY_BYTES} of geometry. A feature whose
+ * geometry cannot be decoded is left out with a {@link LayerIssue}; an invalid one is repaired
+ * within a {@link RepairBudget}.
  */
 public final class GeoPackageLayers {
+
+    /**
+     * The most geometry read from one GeoPackage, bytes of WKB: 512 MiB (the 58 Concordia
+     * footprints hold 40 KB). The file itself may be larger (raster tiles beside the features).
+     */
+    public static final long MAX_GEOMETRY_BYTES = 512L << 20;
+
+    private static final byte[] SQLITE_MAGIC = "SQLite format 3\0".getBytes(StandardCharsets.US_ASCII);
+    private static final int SQLITE_CORRUPT = 11;
+    private static final int SQLITE_NOTADB = 26;
 
     private GeoPackageLayers() {
     }
@@ -45,16 +69,17 @@ public final class GeoPackageLayers {
     /** The names of the feature tables, in the file's order. */
     public static List<String> layerNames(Path file) throws GisDataException {
         try (GeoPackage gp = open(file)) {
-            return List.copyOf(gp.getFeatureTables());
+            return guarded(file, null, () -> List.copyOf(gp.getFeatureTables()));
         }
     }
 
     /** Reads every feature table. */
     public static List<FeatureLayer> readAll(Path file) throws GisDataException {
         try (GeoPackage gp = open(file)) {
+            Reading r = new Reading(file, MAX_GEOMETRY_BYTES, new RepairBudget());
             List<FeatureLayer> layers = new ArrayList<>();
-            for (String table : gp.getFeatureTables()) {
-                layers.add(read(gp, file, table));
+            for (String table : guarded(file, null, gp::getFeatureTables)) {
+                layers.add(guarded(file, table, () -> read(gp, r, table)));
             }
             return layers;
         }
@@ -63,30 +88,148 @@ public final class GeoPackageLayers {
     /** Reads one feature table. */
     public static FeatureLayer read(Path file, String table) throws GisDataException {
         try (GeoPackage gp = open(file)) {
-            if (!gp.getFeatureTables().contains(table)) {
-                throw new GisDataException(file.getFileName() + ": no feature table '" + table
-                        + "' (feature tables: " + gp.getFeatureTables() + ")");
+            List<String> tables = guarded(file, null, gp::getFeatureTables);
+            if (!tables.contains(table)) {
+                throw new GisDataException(file, "no feature table '" + table + "' (feature tables: " + tables + ")");
             }
-            return read(gp, file, table);
+            Reading r = new Reading(file, MAX_GEOMETRY_BYTES, new RepairBudget());
+            return guarded(file, table, () -> read(gp, r, table));
+        }
+    }
+
+    /** What one read of a file carries from table to table: its limits. */
+    private static final class Reading {
+        final Path file;
+        final long maxGeometryBytes;
+        final RepairBudget budget;
+        long geometryBytes;
+
+        Reading(Path file, long maxGeometryBytes, RepairBudget budget) {
+            this.file = file;
+            this.maxGeometryBytes = maxGeometryBytes;
+            this.budget = budget;
         }
     }
 
     static GeoPackage open(Path file) throws GisDataException {
-        String source = file.getFileName().toString();
-        if (!Files.isRegularFile(file)) {
-            throw new GisDataException(source + ": no such file");
-        }
+        checkSqliteFile(file);
+        GeoPackage gp = guarded(file, null, () -> GeoPackageManager.open(file.toFile(), false));
+        boolean ok = false;
         try {
-            return GeoPackageManager.open(file.toFile(), false);
-        } catch (RuntimeException e) {
-            throw new GisDataException(source + ": not a readable GeoPackage: " + e.getMessage(), e);
+            if (!guarded(file, null, () -> GeoPackageValidate.hasMinimumTables(gp))) {
+                throw new GisDataException(file, "not a GeoPackage: an SQLite database without the GeoPackage tables"
+                        + " gpkg_contents and gpkg_spatial_ref_sys");
+            }
+            ok = true;
+            return gp;
+        } finally {
+            if (!ok) {
+                gp.close();
+            }
         }
     }
 
-    private static FeatureLayer read(GeoPackage gp, Path file, String table) throws GisDataException {
+    /**
+     * Checks what SQLite would otherwise open blindly: a regular file, an SQLite header, and a file
+     * as long as the header's page count says (unless a write-ahead log beside it holds the rest).
+     */
+    static void checkSqliteFile(Path file) throws GisDataException {
+        if (!Files.exists(file)) {
+            throw new GisDataException(file, "no such file");
+        }
+        if (!Files.isRegularFile(file)) {
+            throw new GisDataException(file, "not a regular file: a GeoPackage is an SQLite database read from a file,"
+                    + " not a folder, device or FIFO");
+        }
+        byte[] header = new byte[100];
+        long length;
+        int n = 0;
+        try (InputStream in = Files.newInputStream(file)) {
+            length = Files.size(file);
+            while (n < header.length) {
+                int k = in.read(header, n, header.length - n);
+                if (k < 0) {
+                    break;
+                }
+                n += k;
+            }
+        } catch (IOException e) {
+            throw new GisDataException(file, "cannot be read: " + e.getMessage(), e);
+        }
+        if (n == 0) {
+            throw new GisDataException(file, "an empty file, not a GeoPackage");
+        }
+        int magic = Math.min(n, SQLITE_MAGIC.length);
+        if (!Arrays.equals(header, 0, magic, SQLITE_MAGIC, 0, magic)) {
+            throw new GisDataException(file, "not a GeoPackage: not an SQLite database"
+                    + " (a GeoPackage starts with \"SQLite format 3\")");
+        }
+        if (n < header.length) {
+            throw new GisDataException(file, "truncated GeoPackage: " + n + " bytes, shorter than an SQLite header (100 bytes)");
+        }
+        ByteBuffer h = ByteBuffer.wrap(header); // big-endian, as SQLite writes its header
+        int pageSize = Short.toUnsignedInt(h.getShort(16));
+        pageSize = pageSize == 1 ? 65536 : pageSize;
+        if (pageSize < 512 || Integer.bitCount(pageSize) != 1) {
+            throw new GisDataException(file, "corrupt GeoPackage: the SQLite header gives a page size of " + pageSize
+                    + " bytes (a power of two from 512 to 65536)");
+        }
+        long pages = Integer.toUnsignedLong(h.getInt(28));
+        boolean pagesValid = pages > 0 && h.getInt(24) == h.getInt(92);
+        Path wal = file.resolveSibling(file.getFileName() + "-wal");
+        if (pagesValid && !Files.exists(wal) && length < pages * pageSize) {
+            throw new GisDataException(file, "truncated GeoPackage: its header declares " + pages + " pages of "
+                    + pageSize + " bytes (" + pages * pageSize + " bytes), the file has " + length);
+        }
+    }
+
+    /** Something the GeoPackage library does, with its failures turned into bad-input errors naming the file. */
+    private interface Step<T> {
+        T run() throws GisDataException;
+    }
+
+    private static <T> T guarded(Path file, String table, Step<T> step) throws GisDataException {
+        try {
+            return step.run();
+        } catch (GisDataException e) {
+            throw e;
+        } catch (RuntimeException e) {
+            String where = table == null ? "" : "layer '" + table + "': ";
+            int code = sqliteCode(e);
+            if (code == SQLITE_NOTADB) {
+                throw new GisDataException(file, where + "not a GeoPackage: not an SQLite database", e);
+            }
+            if (code == SQLITE_CORRUPT) {
+                throw new GisDataException(file, where + "corrupt GeoPackage: SQLite says " + rootMessage(e), e);
+            }
+            throw new GisDataException(file, where + "cannot be read as a GeoPackage: " + rootMessage(e), e);
+        }
+    }
+
+    /** SQLite's primary result code in the causes of {@code e}, or -1. */
+    private static int sqliteCode(Throwable e) {
+        for (Throwable t = e; t != null; t = t.getCause() == t ? null : t.getCause()) {
+            if (t instanceof SQLException s && s.getErrorCode() > 0) {
+                return s.getErrorCode() & 0xff;
+            }
+        }
+        return -1;
+    }
+
+    private static String rootMessage(Throwable e) {
+        Throwable t = e;
+        while (t.getCause() != null && t.getCause() != t) {
+            t = t.getCause();
+        }
+        String m = t.getMessage() == null ? t.getClass().getSimpleName() : t.getMessage();
+        return e == t || e.getMessage() == null ? m : e.getMessage() + " (" + m + ")";
+    }
+
+    private static FeatureLayer read(GeoPackage gp, Reading r, String table) throws GisDataException {
+        Path file = r.file;
         String source = file.getFileName().toString();
         FeatureDao dao = gp.getFeatureDao(table);
-        Crs crs = crsOf(dao.getSrs(), source, table);
+        Crs crs = crsOf(dao.getSrs(), file, table);
         String geomColumn = dao.getGeometryColumnName();
         String pk = dao.getTable().getPkColumnName();
         List<String> attributeNames = new ArrayList<>();
@@ -100,27 +243,36 @@ public final class GeoPackageLayers {
         WKBReader wkb = new WKBReader(GeoJsonLayers.GEOMETRY);
         FeatureResultSet rs = dao.queryForAll();
         try {
+            int rowNumber = 0;
             while (rs.moveToNext()) {
+                rowNumber++;
                 FeatureRow row = rs.getRow();
-                String id = pk == null ? "#" + (features.size() + 1) : String.valueOf(row.getValue(pk));
+                String id = pk == null ? "#" + rowNumber : String.valueOf(row.getValue(pk));
                 Map<String, Object> attrs = new LinkedHashMap<>();
                 for (String a : attributeNames) {
                     attrs.put(a, value(row.getValue(a)));
                 }
                 Geometry g = null;
-                GeoPackageGeometryData data;
                 try {
-                    data = row.getGeometry();
+                    GeoPackageGeometryData data = row.getGeometry();
                     if (data != null && !data.isEmpty()) {
-                        g = wkb.read(data.getWkb());
+                        byte[] bytes = data.getWkb();
+                        r.geometryBytes += bytes.length;
+                        if (r.geometryBytes > r.maxGeometryBytes) {
+                            throw new GisDataException(file, "layer '" + table + "': more than "
+                                    + (r.maxGeometryBytes >> 20) + " MiB of feature geometry, the limit for a GeoPackage");
+                        }
+                        g = wkb.read(bytes);
                     }
+                } catch (GisDataException e) {
+                    throw e;
                 } catch (ParseException | IOException | RuntimeException e) {
                     issues.add(new LayerIssue(source, table, id, LayerIssue.Severity.LEFT_OUT,
                             "geometry cannot be decoded: " + e.getMessage()));
                     continue;
                 }
                 if (g != null) {
-                    g = GeometryRepair.checked(g, source, table, id, issues);
+                    g = GeometryRepair.checked(g, source, table, id, issues, r.budget);
                     if (g == null) {
                         continue;
                     }
@@ -133,14 +285,14 @@ public final class GeoPackageLayers {
         return new FeatureLayer(source, table, crs, attributeNames, features, issues);
     }
 
-    private static Crs crsOf(SpatialReferenceSystem srs, String source, String table) throws GisDataException {
+    private static Crs crsOf(SpatialReferenceSystem srs, Path file, String table) throws GisDataException {
         if (srs == null) {
-            throw new GisDataException(source + ": layer '" + table + "' has no spatial reference system");
+            throw new GisDataException(file, "layer '" + table + "' has no spatial reference system");
         }
         String org = srs.getOrganization() == null ? "" : srs.getOrganization().toUpperCase(Locale.ROOT);
         long code = srs.getOrganizationCoordsysId();
         if (org.equals("NONE") || code <= 0) {
-            throw new GisDataException(source + ": layer '" + table + "' has an undefined spatial reference system (srs_id "
+            throw new GisDataException(file, "layer '" + table + "' has an undefined spatial reference system (srs_id "
                     + srs.getSrsId() + ", '" + srs.getSrsName() + "'): its coordinates cannot be placed");
         }
         return new Crs(org + ":" + code);

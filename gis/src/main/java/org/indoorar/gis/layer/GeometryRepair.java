@@ -2,6 +2,7 @@ package org.indoorar.gis.layer;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryCollection;
 import org.locationtech.jts.geom.Polygon;
@@ -12,7 +13,8 @@ import org.locationtech.jts.operation.valid.TopologyValidationError;
 
 /**
  * Checks a feature's geometry and repairs an invalid one with JTS's {@link GeometryFixer},
- * recording what was wrong. Nothing is dropped without an issue saying so.
+ * recording what was wrong, within a {@link RepairBudget}. Nothing is dropped without an issue
+ * saying so.
  */
 final class GeometryRepair {
 
@@ -21,9 +23,11 @@ final class GeometryRepair {
 
     /**
      * The geometry to keep (the input when valid, the repair otherwise) or null when it cannot be
-     * kept; in both latter cases an issue is added.
+     * kept (JTS cannot repair it, or the repair is beyond the budget); in both latter cases an
+     * issue is added.
      */
-    static Geometry checked(Geometry g, String source, String layer, String featureId, List<LayerIssue> issues) {
+    static Geometry checked(Geometry g, String source, String layer, String featureId, List<LayerIssue> issues,
+                            RepairBudget budget) {
         if (g == null) {
             return null;
         }
@@ -32,7 +36,14 @@ final class GeometryRepair {
         if (err == null) {
             return g;
         }
-        String what = err.getMessage() + " at (" + fmt(err.getCoordinate().x) + " " + fmt(err.getCoordinate().y) + ")";
+        Coordinate at = err.getCoordinate();
+        String what = err.getMessage() + (at == null ? "" : " at (" + fmt(at.x) + " " + fmt(at.y) + ")");
+        String beyond = budget.spend(g);
+        if (beyond != null) {
+            issues.add(new LayerIssue(source, layer, featureId, LayerIssue.Severity.LEFT_OUT,
+                    "invalid " + g.getGeometryType() + " (" + what + ") not repaired: " + beyond));
+            return null;
+        }
         Geometry fixed = GeometryFixer.fix(g);
         if (g instanceof Polygonal) {
             fixed = polygonalPart(fixed);

@@ -14,7 +14,8 @@ public final class Layers {
 
     /**
      * Every layer in the file: each feature table of a GeoPackage ({@code .gpkg}), or the one layer
-     * of a GeoJSON file ({@code .geojson}, {@code .json}).
+     * of a GeoJSON file ({@code .geojson}, {@code .json}). See {@link GeoPackageLayers} and
+     * {@link GeoJsonLayers} for what each accepts and the limits of each.
      */
     public static List<FeatureLayer> read(Path file) throws IOException, GisDataException {
         String n = file.getFileName().toString().toLowerCase(Locale.ROOT);
@@ -22,12 +23,11 @@ public final class Layers {
             return GeoPackageLayers.readAll(file);
         }
         if (n.endsWith(".geojson") || n.endsWith(".json")) {
-            if (!java.nio.file.Files.isRegularFile(file)) {
-                throw new GisDataException(file.getFileName() + ": no such file");
+            if (!java.nio.file.Files.exists(file)) {
+                throw new GisDataException(file, "no such file");
             }
             return List.of(GeoJsonLayers.read(file));
         }
-        throw new GisDataException(file.getFileName()
-                + ": unknown layer format (expected .gpkg GeoPackage or .geojson GeoJSON)");
+        throw new GisDataException(file, "unknown layer format (expected .gpkg GeoPackage or .geojson GeoJSON)");
     }
 }

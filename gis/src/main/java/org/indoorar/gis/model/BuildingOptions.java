@@ -13,9 +13,9 @@ import java.util.List;
  * @param heightAttribute attribute holding the height above the base level, metres
  * @param baseAttribute attribute holding the base level (z of the floor), metres in the site CRS's height
  * @param levelsAttribute attribute holding the number of storeys
- * @param floorHeight metres per storey for {@code levelsAttribute}, &gt; 0
- * @param defaultHeight metres when no attribute gives the height, &gt; 0
- * @param defaultBase metres when no attribute gives the base level
+ * @param floorHeight metres per storey for {@code levelsAttribute}, &gt; 0 and at most {@link #MAX_FLOOR_HEIGHT}
+ * @param defaultHeight metres when no attribute gives the height, &gt; 0 and at most {@link #MAX_HEIGHT}
+ * @param defaultBase metres when no attribute gives the base level, at most {@link #MAX_LEVEL} from 0
  * @param idAttributes attributes tried in order for the id that links to the facility database
  * @param nameAttribute attribute holding the display name
  */
@@ -23,13 +23,24 @@ public record BuildingOptions(String heightAttribute, String baseAttribute, Stri
                               double floorHeight, double defaultHeight, double defaultBase,
                               List<String> idAttributes, String nameAttribute) {
 
+    /** The greatest height accepted, metres: above any building (the tallest stands 828 m). */
+    public static final double MAX_HEIGHT = 1000;
+    /** The farthest a base level (or any height in the site) may be from 0, metres: beyond Everest and the Dead Sea. */
+    public static final double MAX_LEVEL = 10_000;
+    /** The most storeys accepted (the tallest building has 163). */
+    public static final double MAX_LEVELS = 300;
+    /** The greatest storey height accepted, metres. */
+    public static final double MAX_FLOOR_HEIGHT = 100;
+
     public static final BuildingOptions DEFAULTS = new BuildingOptions("height", "min_height", "building:levels",
             3.5, 10.0, 0.0, List.of("id", "key"), "name");
 
     public BuildingOptions {
-        if (!(floorHeight > 0) || !(defaultHeight > 0) || !Double.isFinite(defaultBase)) {
-            throw new IllegalArgumentException("floor height and default height must be > 0 and the default base finite, got "
-                    + floorHeight + ", " + defaultHeight + ", " + defaultBase);
+        if (!(floorHeight > 0 && floorHeight <= MAX_FLOOR_HEIGHT) || !(defaultHeight > 0 && defaultHeight <= MAX_HEIGHT)
+                || !(Math.abs(defaultBase) <= MAX_LEVEL)) {
+            throw new IllegalArgumentException("the floor height must be > 0 and <= " + (int) MAX_FLOOR_HEIGHT
+                    + " m, the default height > 0 and <= " + (int) MAX_HEIGHT + " m and the default base within "
+                    + (int) MAX_LEVEL + " m of 0; got " + floorHeight + ", " + defaultHeight + ", " + defaultBase);
         }
         idAttributes = List.copyOf(idAttributes);
     }

@@ -8,6 +8,8 @@ import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.layer.Feature;
 import org.indoorar.gis.layer.FeatureLayer;
 import org.indoorar.gis.layer.LayerIssue;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.Point;
 import org.locationtech.jts.geom.Polygonal;
@@ -16,11 +18,44 @@ import org.locationtech.jts.geom.Polygonal;
  * Turns feature layers into the site's buildings, blocks and point objects, transformed to the
  * site CRS (default {@link Crs#MTM8}) in double precision.
  *
- * <p>Features that cannot be used (no geometry, a line in a building layer) are left out with a
- * {@link LayerIssue}; an attribute that is present but not a usable number falls back to the next
- * source with a {@link LayerIssue.Severity#DEFAULTED} issue.
+ * <p>Features that cannot be used (no geometry, a line in a building layer, coordinates beyond
+ * {@link #MAX_COORDINATE}) are left out with a {@link LayerIssue}; an attribute that is present but
+ * not a usable number falls back to the next source with a {@link LayerIssue.Severity#DEFAULTED}
+ * issue. Usable means finite and within the limits of {@link BuildingOptions}: a height above 0 and
+ * at most {@link BuildingOptions#MAX_HEIGHT} (also when it comes from storeys times the storey
+ * height, or from {@code height - min_height}), storeys above 0 and at most
+ * {@link BuildingOptions#MAX_LEVELS}, a level within {@link BuildingOptions#MAX_LEVEL} of 0, a
+ * scale above 0 and at most {@link #MAX_SCALE}. So every building, block and point made is one
+ * the extruder and the .glb writer can take.
  */
 public final class SiteLayers {
+
+    /** The farthest a coordinate may be from 0 in the site CRS: 100,000 km, more than the Earth's circumference. */
+    public static final double MAX_COORDINATE = 1e8;
+    /** The greatest scale of a point object's model. */
+    public static final double MAX_SCALE = 1000;
+
+    /** What an attribute's number must be: within [min, max], above min when {@code aboveMin}. */
+    private record Range(double min, boolean aboveMin, double max, String unit) {
+        static final Range HEIGHT = new Range(0, true, BuildingOptions.MAX_HEIGHT, "metres");
+        static final Range LEVEL = new Range(-BuildingOptions.MAX_LEVEL, false, BuildingOptions.MAX_LEVEL, "metres");
+        static final Range STOREYS = new Range(0, true, BuildingOptions.MAX_LEVELS, "storeys");
+        static final Range SCALE = new Range(0, true, MAX_SCALE, "");
+        static final Range HEADING = new Range(-1e6, false, 1e6, "degrees");
+
+        boolean contains(double d) {
+            return (aboveMin ? d > min : d >= min) && d <= max;
+        }
+
+        String words() {
+            return String.format(Locale.ROOT, "%s %s to %s%s", aboveMin ? "above" : "from", fmt(min), fmt(max),
+                    unit.isEmpty() ? "" : " " + unit);
+        }
+
+        private static String fmt(double v) {
+            return v == Math.rint(v) ? String.valueOf((long) v) : String.valueOf(v);
+        }
+    }
 
     private SiteLayers() {
     }
@@ -35,6 +70,9 @@ public final class SiteLayers {
                 issues.add(new LayerIssue(l.source(), l.name(), f.id(), LayerIssue.Severity.LEFT_OUT,
                         g == null ? "no geometry; a building needs a polygon footprint"
                                 : "geometry is a " + g.getGeometryType() + "; a building needs a Polygon or MultiPolygon"));
+                continue;
+            }
+            if (outsideAnySite(g, l, f, issues)) {
                 continue;
             }
             if (g.isEmpty() || g.getArea() <= 0) {
@@ -53,20 +91,24 @@ public final class SiteLayers {
             String name = options.nameAttribute() == null ? null : f.text(options.nameAttribute());
             double height = options.defaultHeight();
             HeightSource hs = HeightSource.DEFAULT;
-            Double h = number(f, options.heightAttribute(), true, l, issues);
+            Double h = number(f, options.heightAttribute(), Range.HEIGHT, l, issues);
             if (h != null) {
                 height = h;
                 hs = HeightSource.ATTRIBUTE;
             } else {
-                Double levels = number(f, options.levelsAttribute(), true, l, issues);
-                if (levels != null) {
+                Double levels = number(f, options.levelsAttribute(), Range.STOREYS, l, issues);
+                if (levels != null && levels * options.floorHeight() <= BuildingOptions.MAX_HEIGHT) {
                     height = levels * options.floorHeight();
                     hs = HeightSource.LEVELS;
+                } else if (levels != null) {
+                    issues.add(new LayerIssue(l.source(), l.name(), f.id(), LayerIssue.Severity.DEFAULTED,
+                            String.format(Locale.ROOT, "%s storeys x %s m is more than %d m; default height used",
+                                    levels, options.floorHeight(), (long) BuildingOptions.MAX_HEIGHT)));
                 }
             }
             double base = options.defaultBase();
             HeightSource bs = HeightSource.DEFAULT;
-            Double b = number(f, options.baseAttribute(), false, l, issues);
+            Double b = number(f, options.baseAttribute(), Range.LEVEL, l, issues);
             if (b != null) {
                 base = b;
                 bs = HeightSource.ATTRIBUTE;
@@ -74,8 +116,14 @@ public final class SiteLayers {
             if (hs == HeightSource.ATTRIBUTE && bs == HeightSource.ATTRIBUTE
                     && "min_height".equals(options.baseAttribute()) && "height".equals(options.heightAttribute())) {
                 // OSM: height is the roof's height above ground, min_height the bottom's.
-                if (height > base) {
+                if (height > base && height - base <= BuildingOptions.MAX_HEIGHT) {
                     height -= base;
+                } else if (height > base) {
+                    issues.add(new LayerIssue(l.source(), l.name(), f.id(), LayerIssue.Severity.DEFAULTED,
+                            "height " + height + " above min_height " + base + " is more than "
+                                    + (long) BuildingOptions.MAX_HEIGHT + " m; default height used"));
+                    height = options.defaultHeight();
+                    hs = HeightSource.DEFAULT;
                 } else {
                     issues.add(new LayerIssue(l.source(), l.name(), f.id(), LayerIssue.Severity.DEFAULTED,
                             "height " + height + " is not above min_height " + base + "; default height used"));
@@ -99,8 +147,11 @@ public final class SiteLayers {
                                 : "geometry is a " + f.geometry().getGeometryType() + "; a block needs a polygon"));
                 continue;
             }
+            if (outsideAnySite(f.geometry(), l, f, issues)) {
+                continue;
+            }
             String kind = f.text("kind");
-            Double level = number(f, "base", false, l, issues);
+            Double level = number(f, "base", Range.LEVEL, l, issues);
             out.add(new Block(f.id(), kind == null ? l.name() : kind, f.geometry(), level == null ? 0 : level));
         }
         return out;
@@ -117,13 +168,21 @@ public final class SiteLayers {
                                 : "geometry is a " + f.geometry().getGeometryType() + "; a point object needs a Point"));
                 continue;
             }
+            if (outsideAnySite(p, l, f, issues)) {
+                continue;
+            }
             String kind = f.text("kind");
             String model = f.text("model");
-            Double heading = number(f, "heading", false, l, issues);
-            Double scale = number(f, "scale", true, l, issues);
+            Double heading = number(f, "heading", Range.HEADING, l, issues);
+            Double scale = number(f, "scale", Range.SCALE, l, issues);
             double z = p.getCoordinate().getZ();
+            if (!Double.isNaN(z) && !Range.LEVEL.contains(z)) {
+                issues.add(new LayerIssue(l.source(), l.name(), f.id(), LayerIssue.Severity.DEFAULTED,
+                        "the point's z " + z + " is not " + Range.LEVEL.words() + "; 'base' or 0 used"));
+                z = Double.NaN;
+            }
             if (Double.isNaN(z)) {
-                Double base = number(f, "base", false, l, issues);
+                Double base = number(f, "base", Range.LEVEL, l, issues);
                 z = base == null ? 0 : base;
             }
             out.add(new PointObject(f.id(), kind == null ? l.name() : kind, model == null ? "" : model,
@@ -133,11 +192,34 @@ public final class SiteLayers {
     }
 
     /**
-     * The attribute as a number, or null when absent, null or empty. A value that is present but
-     * not a finite number (or not &gt; 0 when {@code positive}) gives a DEFAULTED issue and null.
-     * Text such as {@code "12"}, {@code "12.5 m"} is accepted.
+     * Whether the geometry lies beyond {@link #MAX_COORDINATE} or has coordinates that are not
+     * numbers (as a transform outside its CRS's area gives); if so a LEFT_OUT issue is added.
      */
-    static Double number(Feature f, String attribute, boolean positive, FeatureLayer l, List<LayerIssue> issues) {
+    private static boolean outsideAnySite(Geometry g, FeatureLayer l, Feature f, List<LayerIssue> issues) {
+        Envelope e = g.getEnvelopeInternal();
+        boolean nan = false;
+        for (Coordinate c : g.getCoordinates()) {
+            if (!Double.isFinite(c.x) || !Double.isFinite(c.y) || Double.isInfinite(c.getZ())) {
+                nan = true;
+                break;
+            }
+        }
+        if (!nan && (e.isNull() || Math.max(Math.max(Math.abs(e.getMinX()), Math.abs(e.getMaxX())),
+                Math.max(Math.abs(e.getMinY()), Math.abs(e.getMaxY()))) <= MAX_COORDINATE)) {
+            return false;
+        }
+        issues.add(new LayerIssue(l.source(), l.name(), f.id(), LayerIssue.Severity.LEFT_OUT, nan
+                ? "coordinates that are not finite numbers in " + l.crs() + " (outside the area the CRS covers?)"
+                : String.format(Locale.ROOT, "coordinates beyond %.0e from 0 in %s: on no site", MAX_COORDINATE, l.crs())));
+        return true;
+    }
+
+    /**
+     * The attribute as a number, or null when absent, null or empty. A value that is present but
+     * not a finite number in {@code range} gives a DEFAULTED issue and null. Text such as
+     * {@code "12"}, {@code "12.5 m"} is accepted.
+     */
+    private static Double number(Feature f, String attribute, Range range, FeatureLayer l, List<LayerIssue> issues) {
         if (attribute == null) {
             return null;
         }
@@ -159,10 +241,15 @@ public final class SiteLayers {
                 d = null;
             }
         }
-        if (d == null || !Double.isFinite(d) || (positive && d <= 0)) {
+        if (d == null || !Double.isFinite(d) || (range.aboveMin() && range.min() == 0 && d <= 0)) {
             issues.add(new LayerIssue(l.source(), l.name(), f.id(), LayerIssue.Severity.DEFAULTED,
-                    "attribute '" + attribute + "' = '" + v + "' is not a " + (positive ? "positive " : "")
-                            + "number of metres; ignored"));
+                    "attribute '" + attribute + "' = '" + v + "' is not a " + (range.aboveMin() && range.min() == 0 ? "positive " : "")
+                            + "number" + (range.unit().isEmpty() ? "" : " of " + range.unit()) + "; ignored"));
+            return null;
+        }
+        if (!range.contains(d)) {
+            issues.add(new LayerIssue(l.source(), l.name(), f.id(), LayerIssue.Severity.DEFAULTED,
+                    "attribute '" + attribute + "' = '" + v + "' is not " + range.words() + "; ignored"));
             return null;
         }
         return d;

@@ -3,8 +3,10 @@ package org.indoorar.gis.model;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.layer.Feature;
@@ -30,14 +32,23 @@ public final class SiteLoader {
     /** Reads every layer of every file and makes the site in {@code crs}. */
     public static Site load(List<Path> files, Crs crs, BuildingOptions options) throws IOException, GisDataException {
         List<FeatureLayer> layers = new ArrayList<>();
+        Map<FeatureLayer, Path> fileOf = new IdentityHashMap<>();
         for (Path f : files) {
-            layers.addAll(Layers.read(f));
+            for (FeatureLayer l : Layers.read(f)) {
+                layers.add(l);
+                fileOf.put(l, f);
+            }
         }
-        return of(layers, crs, options);
+        return of(layers, fileOf, crs, options);
     }
 
     /** Makes the site from layers already read. */
     public static Site of(List<FeatureLayer> layers, Crs crs, BuildingOptions options) throws GisDataException {
+        return of(layers, Map.of(), crs, options);
+    }
+
+    private static Site of(List<FeatureLayer> layers, Map<FeatureLayer, Path> fileOf, Crs crs, BuildingOptions options)
+            throws GisDataException {
         List<Site.RoleLayer> roles = new ArrayList<>();
         List<Building> buildings = new ArrayList<>();
         List<Block> blocks = new ArrayList<>();
@@ -49,7 +60,10 @@ public final class SiteLoader {
             try {
                 t = l.transformedTo(crs);
             } catch (IllegalArgumentException e) {
-                throw new GisDataException(l.source() + ": layer '" + l.name() + "': " + e.getMessage(), e);
+                Path file = fileOf.get(l);
+                String problem = "layer '" + l.name() + "': " + e.getMessage();
+                throw file != null ? new GisDataException(file, problem, e)
+                        : new GisDataException(l.source() + ": " + problem, e);
             }
             Site.Role role = roleOf(t);
             roles.add(new Site.RoleLayer(t, role));

@@ -35,6 +35,7 @@ import org.indoorar.gis.layer.Feature;
 import org.indoorar.gis.layer.FeatureLayer;
 import org.indoorar.gis.layer.GeoJsonLayers;
 import org.indoorar.gis.layer.GeoPackageLayers;
+import org.indoorar.gis.layer.LayerIssue;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Point;
 
@@ -53,6 +54,8 @@ public final class TrackLayers {
 
     /** The GeoPackage table name. */
     public static final String TABLE = "track";
+    /** The largest pose CSV read as a track, bytes: 256 MiB. */
+    public static final long MAX_CSV_BYTES = 256L << 20;
 
     private static final JsonFactory JSON = new JsonFactory();
 
@@ -79,30 +82,50 @@ public final class TrackLayers {
             List<String> tables = GeoPackageLayers.layerNames(file);
             String table = tables.contains(TABLE) ? TABLE : tables.size() == 1 ? tables.get(0) : null;
             if (table == null) {
-                throw new GisDataException(file.getFileName() + ": no '" + TABLE + "' feature table (tables: " + tables + ")");
+                throw new GisDataException(file, "no '" + TABLE + "' feature table (tables: " + tables + ")");
             }
             layer = GeoPackageLayers.read(file, table);
         } else if (n.endsWith(".geojson") || n.endsWith(".json")) {
             layer = GeoJsonLayers.read(file);
         } else if (n.endsWith(".csv")) {
+            if (!Files.isRegularFile(file)) {
+                throw new GisDataException(file, Files.exists(file) ? "not a regular file: a pose CSV is read from a file"
+                        : "no such file");
+            }
+            if (Files.size(file) > MAX_CSV_BYTES) {
+                throw new GisDataException(file, "larger than " + (MAX_CSV_BYTES >> 20) + " MiB, the limit for a pose CSV"
+                        + " (an hour at 30 frames a second is about 10 MB)");
+            }
             return PoseCsv.read(file);
         } else {
-            throw new GisDataException(file.getFileName() + ": a track is read from .gpkg, .geojson or a pose .csv");
+            throw new GisDataException(file, "a track is read from .gpkg, .geojson or a pose .csv");
         }
         if (!layer.issues().isEmpty()) {
-            throw new GisDataException(layer.issues().get(0).toString());
+            LayerIssue i = layer.issues().get(0);
+            throw new GisDataException(file, i.toString().substring(i.source().length() + 2));
         }
-        return fromLayer(layer.transformedTo(site));
+        FeatureLayer inSite;
+        try {
+            inSite = layer.transformedTo(site);
+        } catch (IllegalArgumentException e) {
+            throw new GisDataException(file, "layer '" + layer.name() + "': " + e.getMessage(), e);
+        }
+        return fromLayer(inSite, file);
     }
 
     /** The track points of a layer written by this class (already in the site CRS). */
     public static List<TrackedPose> fromLayer(FeatureLayer layer) throws GisDataException {
+        return fromLayer(layer, null);
+    }
+
+    /** As {@link #fromLayer(FeatureLayer)}; errors name {@code file} when it is known. */
+    private static List<TrackedPose> fromLayer(FeatureLayer layer, Path file) throws GisDataException {
         List<TrackedPose> out = new ArrayList<>();
         for (Feature f : layer.features()) {
-            String where = layer.source() + ": layer '" + layer.name() + "', feature '" + f.id() + "': ";
+            Where where = new Where(file, layer.source(), "layer '" + layer.name() + "', feature '" + f.id() + "': ");
             long frameNo = whole(f, "frame", where);
             if (frameNo < 0 || frameNo > Integer.MAX_VALUE) {
-                throw new GisDataException(where + "frame " + frameNo + " is not a frame index (0 to " + Integer.MAX_VALUE + ")");
+                throw where.bad("frame " + frameNo + " is not a frame index (0 to " + Integer.MAX_VALUE + ")");
             }
             int frame = (int) frameNo;
             long time = whole(f, "time_ms", where);
@@ -113,7 +136,7 @@ public final class TrackLayers {
                 continue;
             }
             if (!(f.geometry() instanceof Point p) || p.isEmpty()) {
-                throw new GisDataException(where + "a tracked frame needs a Point geometry");
+                throw where.bad("a tracked frame needs a Point geometry");
             }
             Coordinate c = p.getCoordinate();
             List<Integer> markers = new ArrayList<>();
@@ -123,17 +146,23 @@ public final class TrackLayers {
                     try {
                         markers.add(Integer.parseInt(id.strip()));
                     } catch (NumberFormatException e) {
-                        throw new GisDataException(where + "marker id '" + id + "' is not a number");
+                        throw where.bad("marker id '" + id + "' is not a number");
                     }
                 }
             }
             Quat q = new Quat(real(f, "qw", where), real(f, "qx", where), real(f, "qy", where), real(f, "qz", where));
             double norm = Math.sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
-            if (Math.abs(norm - 1) > PoseCsv.QUATERNION_NORM_TOLERANCE) {
-                throw new GisDataException(where + String.format(Locale.ROOT,
+            if (!(Math.abs(norm - 1) <= PoseCsv.QUATERNION_NORM_TOLERANCE)) {
+                throw where.bad(String.format(Locale.ROOT,
                         "the quaternion (qw, qx, qy, qz) must have norm 1, it has %.9f", norm));
             }
-            q = new Quat(q.w() / norm, q.x() / norm, q.y() / norm, q.z() / norm);
+            if (!Double.isFinite(c.x) || !Double.isFinite(c.y) || Double.isInfinite(c.getZ())) {
+                throw where.bad("the point's coordinates are not finite numbers: " + c);
+            }
+            if (Math.abs(norm - 1) > 1e-12) {
+                // Unit to rounding is kept bit for bit: a walk written and read back is the same walk.
+                q = new Quat(q.w() / norm, q.x() / norm, q.y() / norm, q.z() / norm);
+            }
             Vec3 centre = new Vec3(c.x, c.y, Double.isNaN(c.getZ()) ? 0 : c.getZ());
             out.add(new TrackedPose(frame, time, true, new Pose(centre, q), markers));
         }
@@ -141,20 +170,28 @@ public final class TrackLayers {
         return out;
     }
 
-    private static long whole(Feature f, String a, String where) throws GisDataException {
+    /** Where a track feature is: the file when known, else the layer's source name. */
+    private record Where(Path file, String source, String feature) {
+        GisDataException bad(String problem) {
+            return file != null ? new GisDataException(file, feature + problem)
+                    : new GisDataException(source + ": " + feature + problem);
+        }
+    }
+
+    private static long whole(Feature f, String a, Where where) throws GisDataException {
         Object v = f.attributes().get(a);
         if (v instanceof Number n) {
             return n.longValue();
         }
-        throw new GisDataException(where + "attribute '" + a + "' missing or not a number: " + v);
+        throw where.bad("attribute '" + a + "' missing or not a number: " + v);
     }
 
-    private static double real(Feature f, String a, String where) throws GisDataException {
+    private static double real(Feature f, String a, Where where) throws GisDataException {
         Object v = f.attributes().get(a);
-        if (v instanceof Number n) {
+        if (v instanceof Number n && Double.isFinite(n.doubleValue())) {
             return n.doubleValue();
         }
-        throw new GisDataException(where + "attribute '" + a + "' missing or not a number: " + v);
+        throw where.bad("attribute '" + a + "' missing or not a number: " + v);
     }
 
     /** RFC 7946 GeoJSON: WGS 84 longitude, latitude; z as in the world. Written atomically. */

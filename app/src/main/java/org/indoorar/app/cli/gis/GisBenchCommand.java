@@ -10,7 +10,6 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
-import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.bench.GisBenchmark;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -70,15 +69,10 @@ public final class GisBenchCommand implements Callable<Integer> {
         }
         PrintWriter err = spec.commandLine().getErr();
         Path dir = workDir != null ? workDir : Files.createTempDirectory("indoorar-bench-gis");
-        GisBenchmark.Result r;
-        try {
-            r = GisBenchmark.run(footprints, runs, mapSize, dir, s -> {
-                err.println("bench gis: " + s);
-                err.flush();
-            });
-        } catch (GisDataException e) {
-            throw new IllegalStateException("the generated data did not read back: " + e.getMessage(), e);
-        }
+        GisBenchmark.Result r = GisBenchmark.run(footprints, runs, mapSize, dir, s -> {
+            err.println("bench gis: " + s);
+            err.flush();
+        });
         String machine = String.format(Locale.ROOT, "%d cores available, Java %s, %s %s, max heap %d MB",
                 Runtime.getRuntime().availableProcessors(), System.getProperty("java.version"),
                 System.getProperty("os.name"), System.getProperty("os.arch"), Runtime.getRuntime().maxMemory() >> 20);

@@ -7,7 +7,6 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
 import org.indoorar.app.cli.UserError;
-import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.crs.CrsTransform;
 import org.indoorar.gis.layer.LayerIssue;
@@ -33,7 +32,7 @@ final class GisCli {
 
     static Site load(List<Path> files, Crs crs, BuildingOptions options) {
         for (Path f : files) {
-            if (!Files.isRegularFile(f)) {
+            if (!Files.exists(f)) {
                 throw new UserError(f + ": no such file");
             }
         }

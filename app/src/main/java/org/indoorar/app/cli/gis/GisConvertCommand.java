@@ -10,7 +10,6 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
-import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.layer.FeatureLayer;
 import org.indoorar.gis.layer.GeoJsonLayers;
@@ -50,7 +49,7 @@ public final class GisConvertCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        if (!Files.isRegularFile(in)) {
+        if (!Files.exists(in)) {
             throw new UserError(in + ": no such file");
         }
         String o = out.getFileName().toString().toLowerCase(Locale.ROOT);

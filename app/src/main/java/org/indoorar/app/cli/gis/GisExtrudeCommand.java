@@ -73,8 +73,11 @@ public final class GisExtrudeCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        if (!(defaultHeight > 0) || !(floorHeight > 0)) {
-            throw new UserError("--default-height and --floor-height must be > 0 metres");
+        if (!(defaultHeight > 0 && defaultHeight <= BuildingOptions.MAX_HEIGHT)
+                || !(floorHeight > 0 && floorHeight <= BuildingOptions.MAX_FLOOR_HEIGHT)) {
+            throw new UserError(String.format(Locale.ROOT,
+                    "--default-height must be > 0 and <= %.0f metres, --floor-height > 0 and <= %.0f metres",
+                    BuildingOptions.MAX_HEIGHT, BuildingOptions.MAX_FLOOR_HEIGHT));
         }
         if (!out.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".glb")) {
             throw new UserError("--out " + out + ": the output is a binary glTF and must end in .glb");

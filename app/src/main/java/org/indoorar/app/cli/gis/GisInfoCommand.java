@@ -8,7 +8,6 @@ import java.util.List;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
-import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.layer.FeatureLayer;
 import org.indoorar.gis.layer.LayerSummary;
@@ -44,7 +43,7 @@ public final class GisInfoCommand implements Callable<Integer> {
         Crs site = GisCli.crs(crs);
         PrintWriter out = spec.commandLine().getOut();
         for (Path f : files) {
-            if (!Files.isRegularFile(f)) {
+            if (!Files.exists(f)) {
                 throw new UserError(f + ": no such file");
             }
             List<FeatureLayer> layers;

@@ -10,7 +10,6 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
-import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.map.MapOrientation;
 import org.indoorar.gis.map.MapRenderer;
@@ -87,7 +86,7 @@ public final class GisMapCommand implements Callable<Integer> {
         MapScene scene = MapScenes.campus(s);
         UserLocation user = null;
         if (track != null) {
-            if (!Files.isRegularFile(track)) {
+            if (!Files.exists(track)) {
                 throw new UserError(track + ": no such file");
             }
             List<TrackedPose> t;
