@@ -11,6 +11,14 @@
   <artifactId>indoorar-gis</artifactId>
   <name>IndoorAR GIS: building layers, CRS, extrusion, 2D maps, track layers</name>
 
+  <dependencyManagement>
+    <dependencies>
+      <!-- jazzer-junit brings JUnit 5.9 artifacts; keep every JUnit artifact at the build's version. -->
+      <dependency><groupId>org.junit</groupId><artifactId>junit-bom</artifactId><version>${junit.version}</version>
+        <type>pom</type><scope>import</scope></dependency>
+    </dependencies>
+  </dependencyManagement>
+
   <dependencies>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-gltf</artifactId></dependency>
@@ -29,6 +37,8 @@
     <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><type>test-jar</type><scope>test</scope></dependency>
+    <!-- Coverage-guided fuzz tests of the readers; under plain mvn verify they replay their seeds. -->
+    <dependency><groupId>com.code-intelligence</groupId><artifactId>jazzer-junit</artifactId><scope>test</scope></dependency>
   </dependencies>
 
   <build>

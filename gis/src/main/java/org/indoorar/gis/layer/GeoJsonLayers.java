@@ -24,6 +24,7 @@ import java.util.List;
 import java.util.Map;
 import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.crs.Crs;
+import org.indoorar.gis.crs.CrsTransform;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
 
@@ -39,7 +40,7 @@ import org.locationtech.jts.geom.GeometryFactory;
  * reported with its line; an invalid polygon is repaired within a {@link RepairBudget} (see
  * {@link LayerIssue}).
  *
- * <p>Limits: a file of at most {@link #MAX_BYTES} (256 MiB; the 58 Concordia footprints are
+ * <p>Limits: a file of at most {@link #MAX_BYTES} (128 MiB; the 58 Concordia footprints are
  * 80 KB, a whole city's buildings some hundreds of MB) is read, from a regular file or a stream
  * such as a FIFO, which is read no further than the limit; JSON nests at most {@link #MAX_DEPTH}
  * levels (a GeoJSON polygon needs about 8), so no input reaches the stack's depth. Past either,
@@ -47,8 +48,8 @@ import org.locationtech.jts.geom.GeometryFactory;
  */
 public final class GeoJsonLayers {
 
-    /** The largest GeoJSON input read, bytes: 256 MiB. */
-    public static final long MAX_BYTES = 256L << 20;
+    /** The largest GeoJSON input read, bytes: 128 MiB. */
+    public static final long MAX_BYTES = 128L << 20;
     /** The deepest JSON nesting read: arrays and objects 100 levels deep. */
     public static final int MAX_DEPTH = 100;
 
@@ -395,7 +396,9 @@ public final class GeoJsonLayers {
                     + " (only {\"type\": \"name\", \"properties\": {\"name\": \"EPSG:<code>\"}} is understood)");
         }
         try {
-            return Crs.parse(name);
+            Crs c = Crs.parse(name);
+            CrsTransform.requireKnown(c);
+            return c;
         } catch (IllegalArgumentException e) {
             throw bad(file, loc, e.getMessage());
         }

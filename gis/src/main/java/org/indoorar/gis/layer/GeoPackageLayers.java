@@ -21,6 +21,7 @@ import mil.nga.geopackage.features.user.FeatureColumn;
 import mil.nga.geopackage.features.user.FeatureTableMetadata;
 import mil.nga.sf.GeometryType;
 import org.indoorar.common.io.AtomicFiles;
+import org.indoorar.gis.crs.CrsTransform;
 import org.indoorar.gis.crs.EpsgWkt;
 import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.io.WKBWriter;
@@ -47,17 +48,20 @@ import org.locationtech.jts.io.WKBReader;
  * header and is as long as its header says (an empty, truncated or foreign file is named as
  * such, and a FIFO is never opened); once open, it must have a GeoPackage's tables. A failure of
  * SQLite while reading (a corrupt page) is a {@link GisDataException} naming the file, as is a
- * file whose features hold more than {@link #MAX_GEOMETRY_BYTES} of geometry. A feature whose
+ * file whose features hold more than {@link #MAX_GEOMETRY_BYTES} of geometry or number more than
+ * {@link #MAX_FEATURES} (so what is read fits in a heap of 1 GB). A feature whose
  * geometry cannot be decoded is left out with a {@link LayerIssue}; an invalid one is repaired
  * within a {@link RepairBudget}.
  */
 public final class GeoPackageLayers {
 
     /**
-     * The most geometry read from one GeoPackage, bytes of WKB: 512 MiB (the 58 Concordia
+     * The most geometry read from one GeoPackage, bytes of WKB: 128 MiB (the 58 Concordia
      * footprints hold 40 KB). The file itself may be larger (raster tiles beside the features).
      */
-    public static final long MAX_GEOMETRY_BYTES = 512L << 20;
+    public static final long MAX_GEOMETRY_BYTES = 128L << 20;
+    /** The most features read from one GeoPackage, all its tables together. */
+    public static final int MAX_FEATURES = 1_000_000;
 
     private static final byte[] SQLITE_MAGIC = "SQLite format 3\0".getBytes(StandardCharsets.US_ASCII);
     private static final int SQLITE_CORRUPT = 11;
@@ -75,8 +79,14 @@ public final class GeoPackageLayers {
 
     /** Reads every feature table. */
     public static List<FeatureLayer> readAll(Path file) throws GisDataException {
+        return readAll(file, MAX_GEOMETRY_BYTES, MAX_FEATURES, new RepairBudget());
+    }
+
+    /** {@link #readAll(Path)} with other limits and repair budget (tests). */
+    static List<FeatureLayer> readAll(Path file, long maxGeometryBytes, int maxFeatures, RepairBudget budget)
+            throws GisDataException {
         try (GeoPackage gp = open(file)) {
-            Reading r = new Reading(file, MAX_GEOMETRY_BYTES, new RepairBudget());
+            Reading r = new Reading(file, maxGeometryBytes, maxFeatures, budget);
             List<FeatureLayer> layers = new ArrayList<>();
             for (String table : guarded(file, null, gp::getFeatureTables)) {
                 layers.add(guarded(file, table, () -> read(gp, r, table)));
@@ -92,7 +102,7 @@ public final class GeoPackageLayers {
             if (!tables.contains(table)) {
                 throw new GisDataException(file, "no feature table '" + table + "' (feature tables: " + tables + ")");
             }
-            Reading r = new Reading(file, MAX_GEOMETRY_BYTES, new RepairBudget());
+            Reading r = new Reading(file, MAX_GEOMETRY_BYTES, MAX_FEATURES, new RepairBudget());
             return guarded(file, table, () -> read(gp, r, table));
         }
     }
@@ -101,12 +111,15 @@ public final class GeoPackageLayers {
     private static final class Reading {
         final Path file;
         final long maxGeometryBytes;
+        final int maxFeatures;
         final RepairBudget budget;
         long geometryBytes;
+        int features;
 
-        Reading(Path file, long maxGeometryBytes, RepairBudget budget) {
+        Reading(Path file, long maxGeometryBytes, int maxFeatures, RepairBudget budget) {
             this.file = file;
             this.maxGeometryBytes = maxGeometryBytes;
+            this.maxFeatures = maxFeatures;
             this.budget = budget;
         }
     }
@@ -246,6 +259,10 @@ public final class GeoPackageLayers {
             int rowNumber = 0;
             while (rs.moveToNext()) {
                 rowNumber++;
+                if (++r.features > r.maxFeatures) {
+                    throw new GisDataException(file, "layer '" + table + "': more than " + r.maxFeatures
+                            + " features, the limit for a GeoPackage");
+                }
                 FeatureRow row = rs.getRow();
                 String id = pk == null ? "#" + rowNumber : String.valueOf(row.getValue(pk));
                 Map<String, Object> attrs = new LinkedHashMap<>();
@@ -295,7 +312,13 @@ public final class GeoPackageLayers {
             throw new GisDataException(file, "layer '" + table + "' has an undefined spatial reference system (srs_id "
                     + srs.getSrsId() + ", '" + srs.getSrsName() + "'): its coordinates cannot be placed");
         }
-        return new Crs(org + ":" + code);
+        Crs crs = new Crs(org + ":" + code);
+        try {
+            CrsTransform.requireKnown(crs);
+        } catch (IllegalArgumentException e) {
+            throw new GisDataException(file, "layer '" + table + "': " + e.getMessage(), e);
+        }
+        return crs;
     }
 
     /**

@@ -48,8 +48,8 @@ public final class SiteLayers {
         }
 
         String words() {
-            return String.format(Locale.ROOT, "%s %s to %s%s", aboveMin ? "above" : "from", fmt(min), fmt(max),
-                    unit.isEmpty() ? "" : " " + unit);
+            return String.format(Locale.ROOT, aboveMin ? "above %s and at most %s%s" : "from %s to %s%s",
+                    fmt(min), fmt(max), unit.isEmpty() ? "" : " " + unit);
         }
 
         private static String fmt(double v) {
@@ -178,7 +178,7 @@ public final class SiteLayers {
             double z = p.getCoordinate().getZ();
             if (!Double.isNaN(z) && !Range.LEVEL.contains(z)) {
                 issues.add(new LayerIssue(l.source(), l.name(), f.id(), LayerIssue.Severity.DEFAULTED,
-                        "the point's z " + z + " is not " + Range.LEVEL.words() + "; 'base' or 0 used"));
+                        "the point's z " + z + " is out of range (" + Range.LEVEL.words() + "); 'base' or 0 used"));
                 z = Double.NaN;
             }
             if (Double.isNaN(z)) {
@@ -249,7 +249,7 @@ public final class SiteLayers {
         }
         if (!range.contains(d)) {
             issues.add(new LayerIssue(l.source(), l.name(), f.id(), LayerIssue.Severity.DEFAULTED,
-                    "attribute '" + attribute + "' = '" + v + "' is not " + range.words() + "; ignored"));
+                    "attribute '" + attribute + "' = '" + v + "' is out of range (" + range.words() + "); ignored"));
             return null;
         }
         return d;

@@ -83,6 +83,38 @@ class BadDataTest {
     }
 
     @Test
+    void errorsCarryTheirFileLineAndColumn() throws Exception {
+        Path f = write("broken.geojson", "{\"type\": \"FeatureCollection\",\n  \"features\": [\n    {\"type\": \"Feature\",, }\n]}");
+        assertThatThrownBy(() -> GeoJsonLayers.read(f)).isInstanceOfSatisfying(GisDataException.class, e -> {
+            assertThat(e.file()).isEqualTo(f);
+            assertThat(e.line()).isEqualTo(3);
+            assertThat(e.column()).isEqualTo(24);
+            assertThat(e.problem()).startsWith("not valid JSON:");
+        });
+        Path g = write("crs.geojson", "{\"type\": \"FeatureCollection\", \"crs\": {\"type\": \"link\"}, \"features\": []}");
+        assertThatThrownBy(() -> GeoJsonLayers.read(g)).isInstanceOfSatisfying(GisDataException.class, e -> {
+            assertThat(e.file()).isEqualTo(g);
+            assertThat(e.line()).isEqualTo(1);
+            assertThat(e.column()).isEqualTo(39);
+            assertThat(e.problem()).startsWith("unsupported 'crs' member");
+        });
+        Path h = write("plain.txt", "x");
+        assertThatThrownBy(() -> Layers.read(h)).isInstanceOfSatisfying(GisDataException.class, e -> {
+            assertThat(e.file()).isEqualTo(h);
+            assertThat(e.line()).isZero();
+            assertThat(e.getMessage()).isEqualTo("plain.txt: unknown layer format (expected .gpkg GeoPackage or .geojson GeoJSON)");
+        });
+        Path gpkg = dir.resolve("one.gpkg");
+        GeoPackageLayers.write(gpkg, List.of(GeoJsonLayers.read(write("one.geojson", "{\"type\": \"FeatureCollection\", "
+                + CRS + "\"features\": [{\"type\": \"Feature\", \"id\": 1, \"properties\": {},"
+                + " \"geometry\": {\"type\": \"Point\", \"coordinates\": [1, 2]}}]}"))));
+        assertThatThrownBy(() -> GeoPackageLayers.read(gpkg, "rooms")).isInstanceOfSatisfying(GisDataException.class, e -> {
+            assertThat(e.file()).isEqualTo(gpkg);
+            assertThat(e.getMessage()).isEqualTo("one.gpkg: no feature table 'rooms' (feature tables: [one])");
+        });
+    }
+
+    @Test
     void heightAndBaseAttributesAreConfigurable() throws Exception {
         Path f = write("h.geojson", "{\"type\": \"FeatureCollection\",\n" + CRS + "\"features\": [\n"
                 + "{\"type\": \"Feature\", \"id\": 7, \"properties\": {\"name\": \"Hall\", \"roof_m\": \"52.5 m\", \"floor_z\": 30.25},"

@@ -1,6 +1,7 @@
 package org.indoorar.app.cli.gis;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.awt.AWTError;
@@ -9,6 +10,11 @@ import java.awt.GraphicsEnvironment;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
 import javax.imageio.ImageIO;
 import org.indoorar.app.cli.CliRun;
 import org.indoorar.gis.map.LayerStyle;
@@ -117,13 +123,115 @@ class GisCliTest {
         assertThat(Files.exists(dir.resolve("x.glb"))).isFalse();
     }
 
+    private static String noGraphics;
+
+    /**
+     * Why there is no usable graphics environment (a DISPLAY without an X server), or null when
+     * there is one. Asked once: after a first AWTError the JDK answers NoClassDefFoundError.
+     */
+    private static synchronized String noGraphics() {
+        if (noGraphics == null) {
+            try {
+                GraphicsEnvironment.getLocalGraphicsEnvironment();
+                noGraphics = "";
+            } catch (AWTError | LinkageError e) {
+                noGraphics = "no usable graphics environment (a DISPLAY without an X server): " + e.getMessage();
+            }
+        }
+        return noGraphics.isEmpty() ? null : noGraphics;
+    }
+
+    private static boolean graphics() {
+        return noGraphics() == null;
+    }
+
+    /** info, extrude, map and convert of {@code in}; map only where there is a graphics environment. */
+    private List<CliRun> everyCommand(Path in) {
+        List<CliRun> runs = new ArrayList<>();
+        runs.add(CliRun.of("gis", "info", in.toString()));
+        runs.add(CliRun.of("gis", "extrude", in.toString(), "--out", dir.resolve("out.glb").toString()));
+        if (graphics()) {
+            runs.add(CliRun.of("gis", "map", in.toString(), "--out", dir.resolve("out.png").toString(), "--size", "200x150"));
+        }
+        runs.add(CliRun.of("gis", "convert", in.toString(), "--out", dir.resolve("out.geojson").toString()));
+        return runs;
+    }
+
+    @Test
+    void brokenGeoPackagesExitTwoWithOneLineInEveryCommand() throws Exception {
+        Path good = dir.resolve("good.gpkg");
+        assertThat(CliRun.of("gis", "convert", layers().toString(), "--out", good.toString()).exitCode()).isZero();
+        byte[] real = Files.readAllBytes(good);
+        byte[] random = new byte[3000];
+        new java.util.Random(3).nextBytes(random);
+        Path plain = dir.resolve("plain.gpkg");
+        try (var c = java.sql.DriverManager.getConnection("jdbc:sqlite:" + plain); var st = c.createStatement()) {
+            st.execute("create table t (a integer)");
+        }
+        Map<Path, String> cases = new LinkedHashMap<>();
+        cases.put(Files.write(dir.resolve("empty.gpkg"), new byte[0]), "empty.gpkg: an empty file, not a GeoPackage");
+        cases.put(Files.write(dir.resolve("random.gpkg"), random), "random.gpkg: not a GeoPackage: not an SQLite database");
+        cases.put(Files.writeString(dir.resolve("text.gpkg"), "hello\n"), "text.gpkg: not a GeoPackage: not an SQLite database");
+        cases.put(plain, "plain.gpkg: not a GeoPackage: an SQLite database without the GeoPackage tables");
+        cases.put(Files.write(dir.resolve("cut.gpkg"), java.util.Arrays.copyOf(real, real.length / 2)),
+                "cut.gpkg: truncated GeoPackage: its header declares");
+        for (Map.Entry<Path, String> c : cases.entrySet()) {
+            for (CliRun r : everyCommand(c.getKey())) {
+                assertThat(r.exitCode()).as(r.err()).isEqualTo(2);
+                assertThat(r.err().strip()).contains(c.getValue()).doesNotContain("\n").doesNotContain("Exception");
+            }
+        }
+    }
+
+    @Test
+    void aTangledPolygonIsReportedAndSkippedByEveryCommand() throws Exception {
+        StringBuilder ring = new StringBuilder();
+        int n = 2000;
+        for (int i = 0; i <= n; i++) {
+            double t = 2 * Math.PI * ((long) i * 999 % n) / n;
+            ring.append(i == 0 ? "" : ",").append('[').append(298600 + 50 * Math.cos(t)).append(',')
+                    .append(5039700 + 50 * Math.sin(t)).append(']');
+        }
+        Path star = dir.resolve("star.geojson");
+        Files.writeString(star, "{\"type\": \"FeatureCollection\", \"name\": \"buildings\","
+                + " \"crs\": {\"type\": \"name\", \"properties\": {\"name\": \"EPSG:32188\"}}, \"features\": [\n"
+                + "{\"type\": \"Feature\", \"id\": \"star\", \"properties\": {\"height\": 20},"
+                + " \"geometry\": {\"type\": \"Polygon\", \"coordinates\": [[" + ring + "]]}},\n"
+                + "{\"type\": \"Feature\", \"id\": \"ok\", \"properties\": {\"height\": 10}, \"geometry\": {\"type\": \"Polygon\","
+                + " \"coordinates\": [[[298700,5039700],[298710,5039700],[298710,5039710],[298700,5039710],[298700,5039700]]]}}]}");
+        List<CliRun> runs = assertTimeoutPreemptively(Duration.ofSeconds(60), () -> everyCommand(star));
+        for (CliRun r : runs) {
+            assertThat(r.exitCode()).as(r.err()).isZero();
+            assertThat(r.out() + r.err()).contains("star.geojson: layer 'buildings', feature 'star': invalid Polygon")
+                    .contains("the repair budget of a feature [left out]");
+        }
+        assertThat(runs.get(1).out()).contains("1 buildings");
+    }
+
+    @Test
+    void absurdHeightsAreWarningsAndAbsurdOptionsBadInput() throws Exception {
+        Path f = dir.resolve("absurd.geojson");
+        String square = "[[[298700,5039700],[298710,5039700],[298710,5039710],[298700,5039710],[298700,5039700]]]";
+        Files.writeString(f, "{\"type\": \"FeatureCollection\", \"name\": \"buildings\","
+                + " \"crs\": {\"type\": \"name\", \"properties\": {\"name\": \"EPSG:32188\"}}, \"features\": [\n"
+                + "{\"type\": \"Feature\", \"id\": \"L\", \"properties\": {\"building:levels\": 1e308}, \"geometry\": {\"type\": \"Polygon\", \"coordinates\": " + square + "}},\n"
+                + "{\"type\": \"Feature\", \"id\": \"T\", \"properties\": {\"height\": 1e39}, \"geometry\": {\"type\": \"Polygon\", \"coordinates\": " + square + "}}]}");
+        Path glb = dir.resolve("absurd.glb");
+        CliRun r = CliRun.of("gis", "extrude", f.toString(), "--out", glb.toString());
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.err()).contains("warning: absurd.geojson: layer 'buildings', feature 'L': attribute 'building:levels' = '1.0E308'"
+                + " is out of range (above 0 and at most 300 storeys); ignored [defaulted]",
+                "warning: absurd.geojson: layer 'buildings', feature 'T': attribute 'height' = '1.0E39' is out of range");
+        assertThat(r.out()).contains("2 buildings", "2 default 10.00 m");
+        assertThat(GlbFile.read(glb).max()[1]).isEqualTo(10.0);
+        CliRun o = CliRun.of("gis", "extrude", layers().toString(), "--out", glb.toString(), "--default-height", "1e400");
+        assertThat(o.exitCode()).as(o.err()).isEqualTo(2);
+        assertThat(o.err()).contains("--default-height must be > 0 and <= 1000 metres");
+    }
+
     @Test
     void mapShowsBuildingsAndTheTrack() throws Exception {
-        try {
-            GraphicsEnvironment.getLocalGraphicsEnvironment();
-        } catch (AWTError e) {
-            assumeTrue(false, "no usable graphics environment (a DISPLAY without an X server): " + e.getMessage());
-        }
+        assumeTrue(graphics(), noGraphics());
         Path poses = dir.resolve("poses.csv");
         StringBuilder csv = new StringBuilder("frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers\n");
         for (int i = 0; i <= 40; i++) {
