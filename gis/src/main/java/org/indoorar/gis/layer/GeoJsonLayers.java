@@ -10,6 +10,7 @@ import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.core.exc.StreamConstraintsException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.CharConversionException;
 import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -97,6 +98,11 @@ public final class GeoJsonLayers {
                 JsonLocation loc = e.getLocation() != null ? e.getLocation() : p.currentLocation();
                 throw new GisDataException(file, loc.getLineNr(), loc.getColumnNr(),
                         "not valid JSON: " + jsonProblem(e), e);
+            } catch (CharConversionException e) {
+                // Jackson's UTF-16/32 decoding of a file that starts like UTF-32 but is not
+                JsonLocation loc = p.currentLocation();
+                throw new GisDataException(file, loc.getLineNr(), loc.getColumnNr(),
+                        "not valid JSON: not UTF-8, UTF-16 or UTF-32 text (" + e.getMessage() + ")", e);
             }
         } catch (BoundedInput.LimitReached e) {
             throw new GisDataException(file, tooLarge(maxBytes) + " (stopped reading there)", e);

@@ -1,14 +1,15 @@
 package org.indoorar.gis.layer;
 
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
+
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.concurrent.TimeUnit;
+import java.time.Duration;
 import com.code_intelligence.jazzer.junit.FuzzTest;
 import org.indoorar.common.error.InputException;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
-import org.junit.jupiter.api.Timeout;
 
 /**
  * Hostile GeoPackages: every input read as a .gpkg file ends in layers that the info, extrude
@@ -39,8 +40,10 @@ class GeoPackageFuzzTest {
         Files.deleteIfExists(dir);
     }
 
+    /** Per input; not JUnit's @Timeout, which would bound the whole fuzzing run. */
+    private static final Duration PER_INPUT = Duration.ofSeconds(30);
+
     @FuzzTest(maxDuration = "2m")
-    @Timeout(value = 30, unit = TimeUnit.SECONDS)
     void geoPackage(byte[] input) throws IOException {
         Path f = dir.resolve("fuzz.gpkg");
         for (String side : new String[] {"-journal", "-wal", "-shm"}) {
@@ -48,7 +51,7 @@ class GeoPackageFuzzTest {
         }
         Files.write(f, input);
         try {
-            CommandPipeline.run(Layers.read(f));
+            assertTimeoutPreemptively(PER_INPUT, () -> CommandPipeline.run(Layers.read(f)));
         } catch (InputException e) {
             // bad input, said so: what the command line reports with exit code 2
         }

@@ -377,6 +377,18 @@ class HostileLayersTest {
     }
 
     @Test
+    void textThatLooksLikeUtf32ButIsNotIsBadInput() throws Exception {
+        // Found by fuzzing: Jackson's UTF-32 decoder threw a CharConversionException (an IOException).
+        byte[] b = new byte[52];
+        System.arraycopy("'[1,".getBytes(StandardCharsets.US_ASCII), 0, b, 48, 4);
+        Path f = bytes("utf32.geojson", b);
+        assertThatThrownBy(() -> GeoJsonLayers.read(f)).isInstanceOfSatisfying(GisDataException.class, e -> {
+            assertThat(e.file()).isEqualTo(f);
+            assertThat(e.getMessage()).startsWith("utf32.geojson:").contains("not valid JSON: not UTF-8, UTF-16 or UTF-32 text");
+        });
+    }
+
+    @Test
     void anUnknownCrsIsRefusedWhereItIsNamed() throws Exception {
         Path f = dir.resolve("crs.geojson");
         Files.writeString(f, "{\"type\": \"FeatureCollection\",\n \"crs\": {\"type\": \"name\", \"properties\": {\"name\": \"EPSG:999999\"}},\n \"features\": []}");
