@@ -84,7 +84,7 @@ public final class GeoJsonLayers {
         } catch (NoSuchFileException e) {
             throw new GisDataException(file, "no such file");
         }
-        try (BoundedInput bounded = new BoundedInput(in, maxBytes); JsonParser p = JSON.createParser(bounded)) {
+        try (BoundedInput bounded = new BoundedInput(in, maxBytes); JsonParser p = parser(file, bounded)) {
             p.setCodec(MAPPER);
             try {
                 return parse(p, file, budget);
@@ -106,6 +106,15 @@ public final class GeoJsonLayers {
             }
         } catch (BoundedInput.LimitReached e) {
             throw new GisDataException(file, tooLarge(maxBytes) + " (stopped reading there)", e);
+        }
+    }
+
+    /** Jackson's parser; its guess of the encoding from the first bytes can already find them wrong. */
+    private static JsonParser parser(Path file, InputStream in) throws IOException {
+        try {
+            return JSON.createParser(in);
+        } catch (CharConversionException e) {
+            throw new GisDataException(file, 1, 1, "not valid JSON: not UTF-8, UTF-16 or UTF-32 text (" + e.getMessage() + ")", e);
         }
     }
 

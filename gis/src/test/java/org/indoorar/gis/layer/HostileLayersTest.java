@@ -386,6 +386,10 @@ class HostileLayersTest {
             assertThat(e.file()).isEqualTo(f);
             assertThat(e.getMessage()).startsWith("utf32.geojson:").contains("not valid JSON: not UTF-8, UTF-16 or UTF-32 text");
         });
+        // Found by fuzzing too: a UCS-4 byte order Jackson does not read, refused while it opens the file.
+        Path g = bytes("ucs4.geojson", new byte[] {0, 0, (byte) 0xff, (byte) 0xfe, 0, 0, 0, '['});
+        assertThatThrownBy(() -> GeoJsonLayers.read(g)).isInstanceOfSatisfying(GisDataException.class, e ->
+                assertThat(e.getMessage()).startsWith("ucs4.geojson:1:1: not valid JSON: not UTF-8, UTF-16 or UTF-32 text"));
     }
 
     @Test
