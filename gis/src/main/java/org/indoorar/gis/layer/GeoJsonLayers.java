@@ -42,8 +42,9 @@ import org.locationtech.jts.geom.GeometryFactory;
  * {@link LayerIssue}).
  *
  * <p>Limits: a file of at most {@link #MAX_BYTES} (128 MiB; the 58 Concordia footprints are
- * 80 KB, a whole city's buildings some hundreds of MB) is read, from a regular file or a stream
- * such as a FIFO, which is read no further than the limit; JSON nests at most {@link #MAX_DEPTH}
+ * 68 KB, a whole city's buildings some hundreds of MB) is read, from a regular file or a stream
+ * such as a FIFO, which is read no further than the limit (what is read up to it fits a heap of
+ * 1 GB); JSON nests at most {@link #MAX_DEPTH}
  * levels (a GeoJSON polygon needs about 8), so no input reaches the stack's depth. Past either,
  * the read fails with a {@link GisDataException} that states the limit.
  */

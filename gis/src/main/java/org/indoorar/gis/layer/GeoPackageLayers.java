@@ -57,7 +57,7 @@ public final class GeoPackageLayers {
 
     /**
      * The most geometry read from one GeoPackage, bytes of WKB: 128 MiB (the 58 Concordia
-     * footprints hold 40 KB). The file itself may be larger (raster tiles beside the features).
+     * footprints hold 19 KB). The file itself may be larger (raster tiles beside the features).
      */
     public static final long MAX_GEOMETRY_BYTES = 128L << 20;
     /** The most features read from one GeoPackage, all its tables together. */
