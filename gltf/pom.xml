@@ -9,15 +9,26 @@
     <version>0.1.0-SNAPSHOT</version>
   </parent>
   <artifactId>indoorar-gltf</artifactId>
-  <name>IndoorAR glTF: a dependency-free glTF 2.0 (.glb) writer</name>
+  <name>IndoorAR glTF: the glTF 2.0 model, .glb reading and writing</name>
+
+  <!-- jazzer-junit brings JUnit 5.9: keep every JUnit artifact at the build's version -->
+  <dependencyManagement>
+    <dependencies>
+      <dependency><groupId>org.junit</groupId><artifactId>junit-bom</artifactId><version>${junit.version}</version><type>pom</type><scope>import</scope></dependency>
+    </dependencies>
+  </dependencyManagement>
 
   <dependencies>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId></dependency>
+    <!-- the JSON chunk is read and written with Jackson's streaming parser and generator (the same
+         version as gis's jackson-databind, which brings it) -->
+    <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-core</artifactId><version>${jackson.version}</version></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <!-- tests only: read the written files back with jME's own glTF loader -->
     <dependency><groupId>org.jmonkeyengine</groupId><artifactId>jme3-core</artifactId><scope>test</scope></dependency>
     <dependency><groupId>org.jmonkeyengine</groupId><artifactId>jme3-desktop</artifactId><scope>test</scope></dependency>
     <dependency><groupId>org.jmonkeyengine</groupId><artifactId>jme3-plugins</artifactId><scope>test</scope></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><type>test-jar</type><scope>test</scope></dependency>
+    <dependency><groupId>com.code-intelligence</groupId><artifactId>jazzer-junit</artifactId><scope>test</scope></dependency>
   </dependencies>
 </project>

@@ -1,17 +1,18 @@
 package org.indoorar.gltf;
 
 import java.io.IOException;
-import java.nio.ByteBuffer;
-import java.nio.ByteOrder;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Collections;
-import java.util.Deque;
 import java.util.List;
-import java.util.Map;
+import org.indoorar.gltf.io.Glb;
+import org.indoorar.gltf.model.Gltf;
+import org.indoorar.gltf.model.GltfAccessor;
+import org.indoorar.gltf.model.GltfCamera;
+import org.indoorar.gltf.model.GltfNode;
+import org.indoorar.gltf.model.GltfPrimitive;
+import org.indoorar.gltf.model.JsonValues;
+import org.indoorar.gltf.model.NodeWalk;
 
 /**
  * A summary of a .glb read back from disk without any 3D engine: the origin (double precision),
@@ -19,64 +20,88 @@ import java.util.Map;
  * (from the accessors' min/max through every node transform, so slightly larger than the exact
  * bounds when nodes are rotated).
  *
+ * @param file       the file it was read from
  * @param origin     the {@code indoorar:origin} of the asset (all zero when absent)
  * @param namedNodes names of the nodes in the default scene, depth first
  * @param triangleCount triangles drawn by the default scene (a mesh used twice counts twice)
  * @param min        site-local minimum x, y, z (metres), or null when there is no geometry
  * @param max        site-local maximum x, y, z (metres), or null when there is no geometry
- * @param json       the parsed JSON document
+ * @param gltf       the glTF document
  * @see #cameras()
  */
-public record GlbFile(Origin origin, List<String> namedNodes, long triangleCount, double[] min,
-                      double[] max, Map<String, Object> json) {
+public record GlbFile(Path file, Origin origin, List<String> namedNodes, long triangleCount, double[] min,
+                      double[] max, Gltf gltf) {
 
     /**
-     * Reads a .glb file.
+     * Reads a .glb file (its header and JSON chunk; the BIN chunk is not needed).
      *
-     * @throws IOException when the file cannot be read or is not a valid glTF 2.0 binary (the
-     *                     message names the file and what is wrong)
+     * @throws IOException   when the file cannot be read
+     * @throws GltfException when it is not a valid glTF 2.0 binary (the message names the file, and
+     *                       the line and column in the JSON chunk or the byte offset)
      */
-    @SuppressWarnings("unchecked")
     public static GlbFile read(Path file) throws IOException {
-        // Only the header and the JSON chunk are read: the binary chunk (most of the file) is not needed.
-        byte[] bytes;
-        try (java.nio.channels.FileChannel ch = java.nio.channels.FileChannel.open(file)) {
-            ByteBuffer head = ByteBuffer.allocate(20).order(ByteOrder.LITTLE_ENDIAN);
-            while (head.hasRemaining() && ch.read(head) >= 0) {
-                // fill the 20-byte header
+        return of(Glb.read(file));
+    }
+
+    /** The summary of a .glb already read. */
+    public static GlbFile of(Glb glb) {
+        Gltf g = glb.gltf();
+        Origin origin = origin(glb.file(), g);
+        List<String> names = new ArrayList<>();
+        long[] triangles = {0};
+        double[] min = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE};
+        double[] max = {-Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
+        NodeWalk.depthFirst(g, g.rootNodes(), identity(), (index, n, parent, depth) -> {
+            if (n.name() != null) {
+                names.add(n.name());
             }
-            if (head.position() < 20 || head.getInt(0) != 0x46546C67) {
-                throw new IOException(file + ": not a glTF binary (.glb) file: bad magic");
+            double[] m = mul(parent, n.localMatrix());
+            if (n.mesh() >= 0) {
+                for (GltfPrimitive p : g.meshes().get(n.mesh()).primitives()) {
+                    GltfAccessor pa = g.accessors().get(p.attribute("POSITION"));
+                    if (p.mode() == GltfPrimitive.TRIANGLES) {
+                        triangles[0] += (p.indices() >= 0 ? g.accessors().get(p.indices()).count() : pa.count()) / 3;
+                    }
+                    if (pa.min() != null && pa.max() != null && pa.components() == 3) {
+                        grow(m, pa.min(), pa.max(), min, max);
+                    }
+                }
             }
-            if (head.getInt(4) != 2) {
-                throw new IOException(file + ": glTF binary version " + head.getInt(4) + ", expected 2");
-            }
-            int declared = head.getInt(12);
-            if (head.getInt(16) != 0x4E4F534A || declared < 0 || 20L + declared > ch.size()) {
-                throw new IOException(file + ": first chunk is not a JSON chunk of a valid length");
-            }
-            bytes = new byte[20 + declared];
-            ByteBuffer body = ByteBuffer.wrap(bytes, 20, declared);
-            while (body.hasRemaining() && ch.read(body) >= 0) {
-                // read the JSON chunk
-            }
-            if (body.hasRemaining()) {
-                throw new IOException(file + ": the file ends inside its JSON chunk");
-            }
+            return m;
+        });
+        boolean any = min[0] <= max[0];
+        return new GlbFile(glb.file(), origin, Collections.unmodifiableList(names), triangles[0], any ? min : null,
+                any ? max : null, g);
+    }
+
+    /** The asset's {@code indoorar:origin} and {@code indoorar:crs}, or {@link Origin#none()}. */
+    private static Origin origin(Path file, Gltf g) {
+        java.util.Map<String, Object> ex = g.asset().extras();
+        List<?> o = JsonValues.array(ex, Origin.KEY);
+        if (o == null) {
+            return Origin.none();
         }
-        int jsonLen = bytes.length - 20;
-        Map<String, Object> json;
-        try {
-            json = (Map<String, Object>) JsonParser.parse(new String(bytes, 20, jsonLen, StandardCharsets.UTF_8));
-        } catch (IllegalArgumentException | ClassCastException e) {
-            throw new IOException(file + ": bad JSON chunk: " + e.getMessage(), e);
+        Object crs = ex.get(Origin.CRS_KEY);
+        if (o.size() != 3 || !(o.get(0) instanceof Number e) || !(o.get(1) instanceof Number n)
+                || !(o.get(2) instanceof Number h) || (crs != null && !(crs instanceof String))) {
+            throw GltfException.inJson(file, g.asset().at().line(), g.asset().at().column(), "asset.extras: "
+                    + Origin.KEY + " must be [E, N, H] (3 numbers) and " + Origin.CRS_KEY + " a string");
         }
-        try {
-            return summarise(json);
-        } catch (IllegalStateException e) {
-            throw new IOException(file + ": " + e.getMessage(), e);
-        } catch (RuntimeException e) {
-            throw new IOException(file + ": inconsistent glTF: " + e, e);
+        return new Origin(e.doubleValue(), n.doubleValue(), h.doubleValue(), (String) crs);
+    }
+
+    /** Grows min, max by the 8 corners of an accessor's box through a column-major matrix. */
+    private static void grow(double[] m, double[] lo, double[] hi, double[] min, double[] max) {
+        for (int c = 0; c < 8; c++) {
+            double x = ((c & 1) == 0 ? lo : hi)[0];
+            double y = ((c & 2) == 0 ? lo : hi)[1];
+            double z = ((c & 4) == 0 ? lo : hi)[2];
+            double[] w = {m[0] * x + m[4] * y + m[8] * z + m[12], m[1] * x + m[5] * y + m[9] * z + m[13],
+                    m[2] * x + m[6] * y + m[10] * z + m[14]};
+            for (int k = 0; k < 3; k++) {
+                min[k] = Math.min(min[k], w[k]);
+                max[k] = Math.max(max[k], w[k]);
+            }
         }
     }
 
@@ -100,54 +125,25 @@ public record GlbFile(Origin origin, List<String> namedNodes, long triangleCount
     /**
      * The camera nodes of the default scene, depth first (empty when there are none).
      *
-     * @throws IllegalStateException when a node names a camera that does not exist or is not
-     *                               perspective
+     * @throws GltfException when a node's camera is not perspective (orthographic views are not read)
      */
-    @SuppressWarnings("unchecked")
     public List<CameraNode> cameras() {
-        List<Object> nodes = list(json, "nodes");
-        List<Object> cams = list(json, "cameras");
         List<CameraNode> out = new ArrayList<>();
-        List<Object> scenes = list(json, "scenes");
-        if (scenes.isEmpty()) {
-            return out;
-        }
-        int scene = json.get("scene") instanceof Number n ? n.intValue() : 0;
-        Deque<Object[]> todo = new ArrayDeque<>();
-        List<Object> roots = list((Map<String, Object>) scenes.get(scene), "nodes");
-        for (int i = roots.size() - 1; i >= 0; i--) {
-            todo.push(new Object[] {((Number) roots.get(i)).intValue(), identity()});
-        }
-        int visited = 0;
-        while (!todo.isEmpty()) {
-            Object[] item = todo.pop();
-            if (++visited > nodes.size() + 1) {
-                throw new IllegalStateException("node hierarchy has a cycle");
-            }
-            Map<String, Object> n = (Map<String, Object>) nodes.get((Integer) item[0]);
-            double[] m = mul((double[]) item[1], local(n));
-            if (n.get("camera") instanceof Number ci) {
-                if (ci.intValue() < 0 || ci.intValue() >= cams.size()) {
-                    throw new IllegalStateException("node " + item[0] + ": no camera " + ci);
+        NodeWalk.depthFirst(gltf, gltf.rootNodes(), identity(), (index, n, parent, depth) -> {
+            double[] m = mul(parent, n.localMatrix());
+            if (n.camera() >= 0) {
+                GltfCamera c = gltf.cameras().get(n.camera());
+                GltfCamera.Perspective p = c.perspective();
+                if (p == null) {
+                    throw GltfException.inJson(file, c.at().line(), c.at().column(), "cameras[" + n.camera() + "] of nodes["
+                            + index + "] is " + c.type() + ": only perspective cameras are read");
                 }
-                Map<String, Object> c = (Map<String, Object>) cams.get(ci.intValue());
-                if (!(c.get("perspective") instanceof Map<?, ?> p)) {
-                    throw new IllegalStateException("camera " + ci + " is not perspective");
-                }
-                out.add(new CameraNode(n.get("name") instanceof String s ? s : null, ci.intValue(),
-                        number(p, "yfov"), number(p, "znear"), number(p, "zfar"), number(p, "aspectRatio"),
+                out.add(new CameraNode(n.name(), n.camera(), p.yfov(), p.znear(), p.zfar(), p.aspectRatio(),
                         new double[] {m[12], m[13], m[14]}, rotationOf(m)));
             }
-            List<Object> kids = list(n, "children");
-            for (int i = kids.size() - 1; i >= 0; i--) {
-                todo.push(new Object[] {((Number) kids.get(i)).intValue(), m});
-            }
-        }
+            return m;
+        });
         return out;
-    }
-
-    private static double number(Map<?, ?> m, String key) {
-        return m.get(key) instanceof Number n ? n.doubleValue() : 0;
     }
 
     /** The rotation of a column-major matrix (scale removed), as a unit quaternion x, y, z, w. */
@@ -193,147 +189,8 @@ public record GlbFile(Origin origin, List<String> namedNodes, long triangleCount
         return new double[] {x / l, y / l, z / l, w / l};
     }
 
-    @SuppressWarnings("unchecked")
-    private static GlbFile summarise(Map<String, Object> json) {
-        Origin origin = Origin.none();
-        Map<String, Object> asset = (Map<String, Object>) json.get("asset");
-        if (asset != null && asset.get("extras") instanceof Map<?, ?> ex && ex.get(Origin.KEY) instanceof List<?> o
-                && o.size() == 3) {
-            origin = new Origin(((Number) o.get(0)).doubleValue(), ((Number) o.get(1)).doubleValue(),
-                    ((Number) o.get(2)).doubleValue(), (String) ex.get(Origin.CRS_KEY));
-        }
-        List<Object> nodes = list(json, "nodes");
-        List<Object> meshes = list(json, "meshes");
-        List<Object> accessors = list(json, "accessors");
-        List<Object> scenes = list(json, "scenes");
-        List<Integer> roots = new ArrayList<>();
-        if (!scenes.isEmpty()) {
-            int scene = json.get("scene") instanceof Number n ? n.intValue() : 0;
-            for (Object r : list((Map<String, Object>) at(scenes, scene, "scene", "scenes"), "nodes")) {
-                roots.add(((Number) r).intValue());
-            }
-        }
-        List<String> names = new ArrayList<>();
-        long[] triangles = {0};
-        double[] min = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE};
-        double[] max = {-Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
-        boolean[] seen = new boolean[nodes.size()];
-        for (int r : roots) {
-            visit(nodes, meshes, accessors, r, identity(), names, triangles, min, max, seen);
-        }
-        boolean any = min[0] <= max[0];
-        return new GlbFile(origin, Collections.unmodifiableList(names), triangles[0], any ? min : null,
-                any ? max : null, json);
-    }
-
-    @SuppressWarnings("unchecked")
-    private static void visit(List<Object> nodes, List<Object> meshes, List<Object> accessors, int index,
-                              double[] parent, List<String> names, long[] triangles, double[] min, double[] max,
-                              boolean[] seen) {
-        Map<String, Object> n = (Map<String, Object>) at(nodes, index, "a scene or child node", "nodes");
-        if (seen[index]) {
-            throw new IllegalStateException("nodes[" + index + "] is reached twice: it has two parents or is in a cycle");
-        }
-        seen[index] = true;
-        if (n.get("name") instanceof String s) {
-            names.add(s);
-        }
-        double[] m = mul(parent, local(n));
-        if (n.get("mesh") instanceof Number mi) {
-            Map<String, Object> mesh = (Map<String, Object>) at(meshes, mi.intValue(), "nodes[" + index + "] mesh", "meshes");
-            for (Object po : list(mesh, "primitives")) {
-                Map<String, Object> p = (Map<String, Object>) po;
-                Map<String, Object> attrs = (Map<String, Object>) p.get("attributes");
-                Map<String, Object> pa = (Map<String, Object>) at(accessors, ((Number) attrs.get("POSITION")).intValue(),
-                        "meshes[" + mi.intValue() + "] POSITION", "accessors");
-                int mode = p.get("mode") instanceof Number md ? md.intValue() : 4;
-                if (mode == 4) {
-                    long count = p.get("indices") instanceof Number ii
-                            ? ((Number) ((Map<String, Object>) at(accessors, ii.intValue(),
-                                    "meshes[" + mi.intValue() + "] indices", "accessors")).get("count")).longValue()
-                            : ((Number) pa.get("count")).longValue();
-                    triangles[0] += count / 3;
-                }
-                List<Object> lo = (List<Object>) pa.get("min");
-                List<Object> hi = (List<Object>) pa.get("max");
-                if (lo != null && hi != null) {
-                    for (int c = 0; c < 8; c++) {
-                        double x = ((Number) ((c & 1) == 0 ? lo : hi).get(0)).doubleValue();
-                        double y = ((Number) ((c & 2) == 0 ? lo : hi).get(1)).doubleValue();
-                        double z = ((Number) ((c & 4) == 0 ? lo : hi).get(2)).doubleValue();
-                        double[] w = {m[0] * x + m[4] * y + m[8] * z + m[12], m[1] * x + m[5] * y + m[9] * z + m[13],
-                                m[2] * x + m[6] * y + m[10] * z + m[14]};
-                        for (int k = 0; k < 3; k++) {
-                            min[k] = Math.min(min[k], w[k]);
-                            max[k] = Math.max(max[k], w[k]);
-                        }
-                    }
-                }
-            }
-        }
-        for (Object c : list(n, "children")) {
-            visit(nodes, meshes, accessors, ((Number) c).intValue(), m, names, triangles, min, max, seen);
-        }
-    }
-
-    /** {@code list.get(i)}, or a message naming what referred to a missing entry. */
-    private static Object at(List<Object> list, int i, String referrer, String array) {
-        if (i < 0 || i >= list.size()) {
-            throw new IllegalStateException(referrer + ": " + array + "[" + i + "] does not exist (" + list.size()
-                    + " defined)");
-        }
-        return list.get(i);
-    }
-
-    @SuppressWarnings("unchecked")
-    private static List<Object> list(Map<String, Object> m, String key) {
-        Object v = m.get(key);
-        return v instanceof List<?> l ? (List<Object>) l : List.of();
-    }
-
     private static double[] identity() {
         return new double[] {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-    }
-
-    /** The node's local matrix, column-major. */
-    @SuppressWarnings("unchecked")
-    private static double[] local(Map<String, Object> n) {
-        if (n.get("matrix") instanceof List<?> ml) {
-            double[] m = new double[16];
-            for (int i = 0; i < 16; i++) {
-                m[i] = ((Number) ml.get(i)).doubleValue();
-            }
-            return m;
-        }
-        double[] t = vec(n.get("translation"), new double[] {0, 0, 0});
-        double[] q = vec(n.get("rotation"), new double[] {0, 0, 0, 1});
-        double[] s = vec(n.get("scale"), new double[] {1, 1, 1});
-        double x = q[0];
-        double y = q[1];
-        double z = q[2];
-        double w = q[3];
-        double[] r = {
-            1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w), 0,
-            2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w), 0,
-            2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y), 0,
-            t[0], t[1], t[2], 1};
-        for (int c = 0; c < 3; c++) {
-            for (int k = 0; k < 3; k++) {
-                r[c * 4 + k] *= s[c];
-            }
-        }
-        return r;
-    }
-
-    private static double[] vec(Object o, double[] dflt) {
-        if (!(o instanceof List<?> l)) {
-            return dflt;
-        }
-        double[] v = new double[l.size()];
-        for (int i = 0; i < v.length; i++) {
-            v[i] = ((Number) l.get(i)).doubleValue();
-        }
-        return v;
     }
 
     private static double[] mul(double[] a, double[] b) {

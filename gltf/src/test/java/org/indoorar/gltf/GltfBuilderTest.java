@@ -23,12 +23,12 @@ import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.FloatBuffer;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Map;
+import org.indoorar.gltf.model.GltfBufferView;
+import org.indoorar.gltf.model.GltfCamera;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -107,8 +107,7 @@ class GltfBuilderTest {
         assertThat(bb.getInt(4)).isEqualTo(2);
         assertThat(bb.getInt(8)).isEqualTo(bytes.length);
         assertThat(bytes.length % 4).isZero();
-        int jsonLen = bb.getInt(12);
-        String json = new String(bytes, 20, jsonLen, StandardCharsets.UTF_8);
+        String json = org.indoorar.gltf.io.Glb.read(file).jsonText();
         assertThat(json).contains("\"indoorar:origin\":[297123.456,5039511.305,31.25]")
                 .contains("\"indoorar:crs\":\"EPSG:32188\"");
         GlbFile parsed = GlbFile.read(file);
@@ -175,14 +174,13 @@ class GltfBuilderTest {
         b.addNode(Node.group("all", kids));
         Path file = dir.resolve("pooled.glb");
         b.write(file);
-        @SuppressWarnings("unchecked")
-        List<Map<String, Object>> views = (List<Map<String, Object>>) GlbFile.read(file).json().get("bufferViews");
+        List<GltfBufferView> views = GlbFile.read(file).gltf().bufferViews();
         assertThat(views).hasSize(3); // 3-float attributes, the quads' texture coordinates, 16-bit indices
-        assertThat(((Number) views.get(0).get("byteStride")).intValue()).isEqualTo(12);
-        assertThat(((Number) views.get(0).get("byteLength")).intValue()).isEqualTo(3 * 2 * 48 + 2 * 36);
-        assertThat(((Number) views.get(1).get("byteStride")).intValue()).isEqualTo(8);
-        assertThat(views.get(2)).doesNotContainKey("byteStride");
-        assertThat(((Number) views.get(2).get("byteLength")).intValue()).isEqualTo(3 * 12 + 8);
+        assertThat(views.get(0).byteStride()).isEqualTo(12);
+        assertThat(views.get(0).byteLength()).isEqualTo(3 * 2 * 48 + 2 * 36);
+        assertThat(views.get(1).byteStride()).isEqualTo(8);
+        assertThat(views.get(2).byteStride()).isZero(); // not written: indices are tightly packed
+        assertThat(views.get(2).byteLength()).isEqualTo(3 * 12 + 8);
         Spatial root = load(file);
         for (int i = 0; i < 3; i++) {
             Geometry g = firstGeometry(((com.jme3.scene.Node) root).getChild("Q" + i));
@@ -275,15 +273,16 @@ class GltfBuilderTest {
         b.write(file);
 
         GlbFile f = GlbFile.read(file);
-        assertThat((List<?>) f.json().get("meshes")).hasSize(1);
+        assertThat(f.gltf().meshes()).hasSize(1);
         assertThat(f.triangleCount()).isEqualTo(3 * 2); // each use draws
         assertThat(f.min()).containsExactly(new double[] {10, 0, 0}, within(1e-9));
         assertThat(f.max()).containsExactly(new double[] {15, 1, 0}, within(1e-9));
-        @SuppressWarnings("unchecked")
-        Map<String, Object> c0 = (Map<String, Object>) ((List<?>) f.json().get("cameras")).get(0);
-        assertThat(c0).containsEntry("name", "door").containsEntry("type", "perspective");
-        assertThat(c0.get("perspective").toString()).contains("yfov=0.8").contains("znear=0.125").contains("zfar=200")
-                .doesNotContain("aspectRatio");
+        GltfCamera c0 = f.gltf().cameras().get(0);
+        assertThat(c0.name()).isEqualTo("door");
+        assertThat(c0.type()).isEqualTo("perspective");
+        assertThat(c0.perspective()).isEqualTo(new GltfCamera.Perspective(0.8, 0.125, 200, 0));
+        assertThat(org.indoorar.gltf.io.Glb.read(file).jsonText())
+                .contains("\"perspective\":{\"yfov\":0.8,\"zfar\":200,\"znear\":0.125}");
         List<GlbFile.CameraNode> views = f.cameras();
         assertThat(views).extracting(GlbFile.CameraNode::name).containsExactlyInAnyOrder("door", "window");
         GlbFile.CameraNode w = views.stream().filter(v -> v.name().equals("window")).findFirst().orElseThrow();
@@ -325,13 +324,6 @@ class GltfBuilderTest {
         b.addNode(Node.group("v", List.of()).withCamera(0));
         assertThatThrownBy(() -> b.writeTo(java.nio.channels.Channels.newChannel(new ByteArrayOutputStream())))
                 .hasMessageContaining("no camera 0");
-    }
-
-    @Test
-    void jsonWriterEscapesAndKeepsDoubles() {
-        assertThat(Json.write(Map.of("k", "a\"b\\\n\u0001"))).isEqualTo("{\"k\":\"a\\\"b\\\\\\n\\u0001\"}");
-        assertThat(Json.write(List.of(5_039_511.305, 1.0, 0.1f, 3))).isEqualTo("[5039511.305,1,0.1,3]");
-        assertThat(Double.parseDouble(Json.write(0.1 + 0.2))).isEqualTo(0.1 + 0.2);
     }
 
     @Test
