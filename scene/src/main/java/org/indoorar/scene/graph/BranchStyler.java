@@ -87,7 +87,7 @@ public final class BranchStyler {
 
     private Material unlit(Material authoredMat, Mesh mesh, DisplayStyle style) {
         Material m = new Material(assets, "Common/MatDefs/Misc/Unshaded.j3md");
-        m.setColor("Color", baseColor(authoredMat));
+        m.setColor("Color", flatColor(authoredMat));
         MatParam tex = firstParam(authoredMat, "BaseColorMap", "DiffuseMap", "ColorMap");
         if (tex instanceof MatParamTexture t && t.getTextureValue() != null) {
             m.setTexture("ColorMap", t.getTextureValue());
@@ -101,6 +101,19 @@ public final class BranchStyler {
         m.getAdditionalRenderState().setBlendMode(authoredMat.getAdditionalRenderState().getBlendMode());
         m.getAdditionalRenderState().setFaceCullMode(authoredMat.getAdditionalRenderState().getFaceCullMode());
         return m;
+    }
+
+    /**
+     * The flat colour of an unlit style: the base colour, brightened by what the material emits (a
+     * self-lit exit sign of black diffuse and red emission stays red with the lights off).
+     */
+    private static ColorRGBA flatColor(Material m) {
+        ColorRGBA c = baseColor(m);
+        MatParam e = m.getParam("Emissive");
+        if (e != null && e.getValue() instanceof ColorRGBA emitted) {
+            c.set(Math.min(1, c.r + emitted.r), Math.min(1, c.g + emitted.g), Math.min(1, c.b + emitted.b), c.a);
+        }
+        return c;
     }
 
     /** The authored base colour (PBR BaseColor, Phong Diffuse or unshaded Color), white when none. */

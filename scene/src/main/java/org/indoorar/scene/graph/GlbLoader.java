@@ -15,6 +15,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.indoorar.gltf.GlbFile;
+import org.indoorar.gltf.GltfException;
+import org.indoorar.gltf.io.Glb;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -49,7 +51,9 @@ public final class GlbLoader {
     /**
      * Loads a .glb file.
      *
-     * @throws IOException when the file is missing or is not a valid .glb (the message names the file)
+     * @throws IOException   when the file cannot be read
+     * @throws GltfException when it is missing or is not a valid .glb (the message names the file and
+     *                       where in it the problem is)
      */
     public LoadedModel load(Path file) throws IOException {
         return load(file, true);
@@ -64,12 +68,13 @@ public final class GlbLoader {
     LoadedModel load(Path file, boolean own) throws IOException {
         Path abs = file.toAbsolutePath().normalize();
         if (!Files.isRegularFile(abs)) {
-            throw new IOException(file + ": no such file");
+            throw GltfException.inFile(file, "no such file", null);
         }
-        GlbFile summary = GlbFile.read(abs);
+        Glb glb = Glb.read(abs);
+        GlbFile summary = GlbFile.of(glb);
         if (own) {
             try {
-                GlbSceneReader.Result r = new GlbSceneReader(assets, abs, summary.json()).read();
+                GlbSceneReader.Result r = new GlbSceneReader(assets, glb).read();
                 Node root = r.root();
                 return new LoadedModel(abs, root, summary.origin(), r.elementIds(), r.triangles(), r.viewpoints(),
                         OWN_READER);
@@ -109,7 +114,8 @@ public final class GlbLoader {
             // Outside the asset cache the loader's scene node still hangs under its own root: detach it.
             root.removeFromParent();
         } catch (IOException | RuntimeException e) {
-            throw new IOException(file + ": jME could not load the glTF: " + e.getMessage(), e);
+            // the file has been read and checked: what jME's loader refuses of it is still bad input
+            throw GltfException.inFile(file, "jME could not load the glTF: " + e, e);
         }
         root.setName(abs.getFileName().toString());
         return root;

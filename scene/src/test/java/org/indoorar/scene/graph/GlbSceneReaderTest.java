@@ -2,6 +2,7 @@ package org.indoorar.scene.graph;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.assertj.core.api.Assertions.catchThrowable;
 import static org.assertj.core.api.Assertions.within;
 
 import org.indoorar.common.testing.RealData;
@@ -22,7 +23,10 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import org.indoorar.common.error.InputException;
 import org.indoorar.common.geom.Vec3;
+import org.indoorar.gltf.GltfException;
+import org.indoorar.gltf.GltfLimits;
 import org.indoorar.gltf.AlphaMode;
 import org.indoorar.gltf.GltfBuilder;
 import org.indoorar.gltf.Light.Type;
@@ -177,7 +181,7 @@ class GlbSceneReaderTest {
         LoadedModel jme;
         try {
             jme = loader.load(glb, false);
-        } catch (IOException e) {
+        } catch (InputException e) {
             assertThat(e).hasMessageContaining("jME could not load");
             return false;
         }
@@ -291,24 +295,84 @@ class GlbSceneReaderTest {
     void badFilesAreRefusedWithFileAndObject() throws IOException {
         Path badIndex = RawGlb.write(dir.resolve("bad-index.glb"),
                 RawGlb.triangleJson("[{\"name\":\"T\",\"mesh\":0}]", ""), RawGlb.triangle(0, 1, 7));
-        assertThatThrownBy(() -> new GlbLoader(assets).load(badIndex)).isInstanceOf(IOException.class)
+        assertThatThrownBy(() -> new GlbLoader(assets).load(badIndex)).isInstanceOf(InputException.class)
                 .hasMessageContaining("bad-index.glb").hasMessageContaining("meshes[0]")
                 .hasMessageContaining("index 7 for 3 vertices");
+        // the third index is the BIN chunk's byte 76, after the 20-byte header, the JSON chunk and the BIN chunk's header
+        GltfException e = (GltfException) catchThrowable(() -> new GlbLoader(assets).load(badIndex));
+        assertThat(e.byteOffset()).isEqualTo(Files.size(badIndex) - 80 + 76);
 
         Path cycle = RawGlb.write(dir.resolve("cycle.glb"),
                 RawGlb.triangleJson("[{\"name\":\"A\",\"children\":[1]},{\"name\":\"B\",\"children\":[0]}]", ""),
                 RawGlb.triangle(0, 1, 2));
-        assertThatThrownBy(() -> new GlbLoader(assets).load(cycle)).isInstanceOf(IOException.class)
+        assertThatThrownBy(() -> new GlbLoader(assets).load(cycle)).isInstanceOf(InputException.class)
                 .hasMessageContaining("cycle.glb").hasMessageContaining("nodes[0]").hasMessageContaining("cycle");
 
         Path shortBin = RawGlb.write(dir.resolve("short.glb"),
                 RawGlb.triangleJson("[{\"name\":\"T\",\"mesh\":0}]", ""), RawGlb.triangle(0, 1, 2).limit(40));
-        assertThatThrownBy(() -> new GlbLoader(assets).load(shortBin)).isInstanceOf(IOException.class)
-                .hasMessageContaining("short.glb").hasMessageContaining("NORMAL").hasMessageContaining("run past");
+        assertThatThrownBy(() -> new GlbLoader(assets).load(shortBin)).isInstanceOf(InputException.class)
+                .hasMessageContaining("short.glb").hasMessageContaining("buffers[0] declares 80 bytes, the BIN chunk holds 40");
 
         Path noMesh = RawGlb.write(dir.resolve("no-mesh.glb"),
                 RawGlb.triangleJson("[{\"name\":\"T\",\"mesh\":4}]", ""), RawGlb.triangle(0, 1, 2));
-        assertThatThrownBy(() -> new GlbLoader(assets).load(noMesh)).isInstanceOf(IOException.class)
+        assertThatThrownBy(() -> new GlbLoader(assets).load(noMesh)).isInstanceOf(InputException.class)
                 .hasMessageContaining("no-mesh.glb").hasMessageContaining("nodes[0] mesh: meshes[4] does not exist (1 defined)");
+    }
+
+    @Test
+    void hostileNestingIsABadInputWithItsLimit() throws IOException {
+        // 100,000 nested arrays in the JSON, and a chain of 100,000 nodes: each ended in a StackOverflowError
+        Path deep = RawGlb.write(dir.resolve("deep.glb"), "{\"asset\":{\"version\":\"2.0\",\"extras\":{\"x\":"
+                + "[".repeat(100_000) + "]".repeat(100_000) + "}}}", null);
+        assertThatThrownBy(() -> new GlbLoader(assets).load(deep)).isInstanceOf(InputException.class)
+                .hasMessageContaining("deep.glb:1:").hasMessageContaining("nests more than "
+                        + GltfLimits.MAX_JSON_NESTING + " levels deep");
+        Path chain = RawGlb.write(dir.resolve("chain.glb"), RawGlb.triangleJson(RawGlb.chainNodes(100_000), ""),
+                RawGlb.triangle(0, 1, 2));
+        assertThatThrownBy(() -> new GlbLoader(assets).load(chain)).isInstanceOf(InputException.class)
+                .hasMessageContaining("chain.glb:2:").hasMessageContaining("more than the "
+                        + GltfLimits.MAX_NODE_DEPTH + " levels of nodes");
+        // at the limit: read, and jME can update and walk it
+        Path limit = RawGlb.write(dir.resolve("limit.glb"), RawGlb.triangleJson(RawGlb.chainNodes(GltfLimits.MAX_NODE_DEPTH), ""),
+                RawGlb.triangle(0, 1, 2));
+        LoadedModel m = new GlbLoader(assets).load(limit);
+        assertThat(m.reader()).isEqualTo(GlbLoader.OWN_READER);
+        m.spatial().updateGeometricState();
+        assertThat(geometries(m.spatial())).hasSize(1);
+        assertThat(m.elementIds()).hasSize(GltfLimits.MAX_NODE_DEPTH);
+    }
+
+    @Test
+    void anEmissiveMaterialGivesOffItsColour() throws IOException {
+        GltfBuilder b = new GltfBuilder();
+        int exit = b.addMaterial(Material.opaque("exit-sign", 0, 0, 0).withEmissive(1, 0, 0));
+        int glow = b.addMaterial(Material.opaque("glow", 0.5f, 0.5f, 0.5f).withEmissive(0, 0.25f, 0));
+        int plain = b.addMaterial(Material.opaque("plain", 0.5f, 0.5f, 0.5f).withEmissive(0, 0, 0));
+        b.addNode(Node.ofMesh("Exit", b.addMesh(org.indoorar.gltf.Mesh.of("e", quad(exit)))));
+        b.addNode(Node.ofMesh("Glow", b.addMesh(org.indoorar.gltf.Mesh.of("g", quad(glow)))));
+        b.addNode(Node.ofMesh("Plain", b.addMesh(org.indoorar.gltf.Mesh.of("p", quad(plain)))));
+        Path f = dir.resolve("emissive.glb");
+        b.write(f);
+        Spatial root = new GlbLoader(assets).load(f).spatial();
+        for (String name : new String[] {"Exit", "Glow"}) {
+            com.jme3.material.Material m = SceneGraphTest.geometryOf(root, name).getMaterial();
+            assertThat(m.getMaterialDef().getAssetName()).isEqualTo(EmissiveLighting.DEFINITION);
+            assertThat(m.getMaterialDef().getTechniqueDefs("Default").get(0).getLogic())
+                    .isInstanceOf(EmissiveLighting.Logic.class);
+        }
+        Geometry exitSign = SceneGraphTest.geometryOf(root, "Exit");
+        assertThat(exitSign.getMaterial().getParam("Emissive").getValue()).isEqualTo(new ColorRGBA(1, 0, 0, 1));
+        assertThat(exitSign.getMaterial().getParam("Diffuse").getValue()).isEqualTo(new ColorRGBA(0, 0, 0, 1));
+        assertThat(SceneGraphTest.geometryOf(root, "Glow").getMaterial().getParam("Emissive").getValue())
+                .isEqualTo(new ColorRGBA(0, 0.25f, 0, 1));
+        // black emission is no emission: jME's own Phong material
+        assertThat(SceneGraphTest.geometryOf(root, "Plain").getMaterial().getMaterialDef().getAssetName())
+                .isEqualTo("Common/MatDefs/Light/Lighting.j3md");
+        // with the lights off (an unlit style), the exit sign is still red
+        SceneGraph sg = new SceneGraph(new JmeSiteFrame(0, 0, 0), assets);
+        sg.load(new GlbLoader(assets), f);
+        sg.setStyle(Branch.MODEL, DisplayStyle.DEFAULT.withLit(false));
+        assertThat(SceneGraphTest.geometryOf(sg.model(), "Exit").getMaterial().getParam("Color").getValue())
+                .isEqualTo(new ColorRGBA(1, 0, 0, 1));
     }
 }

@@ -3,13 +3,16 @@ package org.indoorar.scene.graph;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
+import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
+import org.indoorar.gltf.io.GlbContainer;
 
 /**
- * Writes a .glb from a JSON text and a BIN chunk exactly as given, to test what the project's own
- * writer would never produce (bad indices, cycles, cameras written by other tools).
+ * Writes a .glb from a JSON text and a BIN chunk exactly as given (through the one container writer,
+ * {@link GlbContainer}), to test what the project's own writer would never produce (bad indices,
+ * cycles, cameras written by other tools).
  */
 final class RawGlb {
 
@@ -17,24 +20,10 @@ final class RawGlb {
     }
 
     static Path write(Path file, String json, ByteBuffer bin) throws IOException {
-        byte[] j = json.getBytes(StandardCharsets.UTF_8);
-        int jPad = (4 - j.length % 4) % 4;
-        int binLen = bin == null ? 0 : bin.remaining();
-        int bPad = (4 - binLen % 4) % 4;
-        int total = 12 + 8 + j.length + jPad + (bin == null ? 0 : 8 + binLen + bPad);
-        ByteBuffer out = ByteBuffer.allocate(total).order(ByteOrder.LITTLE_ENDIAN);
-        out.putInt(0x46546C67).putInt(2).putInt(total);
-        out.putInt(j.length + jPad).putInt(0x4E4F534A).put(j);
-        for (int i = 0; i < jPad; i++) {
-            out.put((byte) ' ');
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.WRITE,
+                StandardOpenOption.TRUNCATE_EXISTING)) {
+            GlbContainer.write(ch, json.getBytes(StandardCharsets.UTF_8), bin);
         }
-        if (bin != null) {
-            out.putInt(binLen + bPad).putInt(0x004E4942).put(bin.duplicate());
-            for (int i = 0; i < bPad; i++) {
-                out.put((byte) 0);
-            }
-        }
-        Files.write(file, out.array());
         return file;
     }
 
@@ -55,6 +44,16 @@ final class RawGlb {
             b.put((byte) 0);
         }
         return b.flip();
+    }
+
+    /** The nodes of a chain {@code n} deep, each the only child of the one before; the last draws mesh 0. */
+    static String chainNodes(int n) {
+        StringBuilder sb = new StringBuilder(n * 24).append('[');
+        for (int i = 0; i < n; i++) {
+            sb.append(i > 0 ? "," : "").append("{\"name\":\"n").append(i).append('"')
+                    .append(i + 1 < n ? ",\"children\":[" + (i + 1) + "]}" : ",\"mesh\":0}");
+        }
+        return sb.append(']').toString();
     }
 
     /** The JSON of {@link #triangle} as mesh 0, with {@code nodes} and {@code extra} spliced in. */

@@ -13,6 +13,7 @@ import com.jme3.scene.Geometry;
 import com.jme3.scene.Mesh;
 import com.jme3.scene.Spatial;
 import java.io.IOException;
+import org.indoorar.common.error.InputException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.indoorar.common.geom.Vec3;
@@ -137,10 +138,11 @@ class SceneGraphTest {
     @Test
     void badFilesGiveClearErrors() throws IOException {
         GlbLoader loader = new GlbLoader(assets);
-        assertThatThrownBy(() -> loader.load(dir.resolve("missing.glb"))).isInstanceOf(IOException.class)
+        assertThatThrownBy(() -> loader.load(dir.resolve("missing.glb"))).isInstanceOf(InputException.class)
                 .hasMessageContaining("missing.glb");
         Path junk = dir.resolve("junk.glb");
         Files.writeString(junk, "not a glb at all");
-        assertThatThrownBy(() -> loader.load(junk)).isInstanceOf(IOException.class).hasMessageContaining("junk.glb");
+        assertThatThrownBy(() -> loader.load(junk)).isInstanceOf(InputException.class).hasMessageContaining("junk.glb")
+                .hasMessageContaining("byte 0: not a glTF binary");
     }
 }

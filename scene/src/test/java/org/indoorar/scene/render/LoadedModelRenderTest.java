@@ -78,6 +78,12 @@ class LoadedModelRenderTest {
 
     /** Renders one .glb from {@code eye} along {@code look}, in glTF coordinates of the model. */
     private static BufferedImage render(Path glb, DisplayStyle style, Vector3f eye, Vector3f look, String name) {
+        return render(glb, style, true, eye, look, name);
+    }
+
+    /** Renders one .glb, with the scene's default lights on or off. */
+    private static BufferedImage render(Path glb, DisplayStyle style, boolean lightsOn, Vector3f eye, Vector3f look,
+                                        String name) {
         r.run(() -> {
             SceneViewState old = r.app().getStateManager().getState(SceneViewState.class);
             if (old != null) {
@@ -91,6 +97,7 @@ class LoadedModelRenderTest {
                         r.app().getAssetManager());
                 scene.load(new GlbLoader(r.app().getAssetManager()), glb);
                 scene.setStyle(Branch.MODEL, style);
+                scene.setLightsOn(lightsOn);
                 SceneViewState view = new SceneViewState(scene, false);
                 view.setBackground(ColorRGBA.Black);
                 r.app().getStateManager().attach(view);
@@ -182,5 +189,64 @@ class LoadedModelRenderTest {
         assertThat(red).as("red text pixels").isGreaterThan(100);
         assertThat((left + right) / 2.0).as("centred").isCloseTo(W / 2.0, org.assertj.core.api.Assertions.within(3.0));
         assertThat(below).as("nothing well below the baseline").isZero();
+    }
+
+    /** A 2 m square facing +z at z = 0, of one material, with normals or without. */
+    private static Path square(String name, Material material, boolean normals) throws IOException {
+        GltfBuilder b = new GltfBuilder().origin(ORIGIN);
+        int mat = b.addMaterial(material);
+        float[] pos = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+        float[] nrm = normals ? new float[] {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1} : null;
+        b.addNode(Node.ofMesh("Sign", b.addMesh(Mesh.of("sign", Primitive.triangles(pos, nrm, new int[] {0, 1, 2, 0, 2, 3},
+                mat)))));
+        Path glb = dir.resolve(name + ".glb");
+        b.write(glb);
+        return glb;
+    }
+
+    @Test
+    void aSelfLitExitSignIsRedWithAndWithoutLights() throws IOException {
+        // VRML's exit sign: diffuseColor 0 0 0 emissiveColor 1 0 0, as the converter writes it (glTF's base colour
+        // black, emissiveFactor [1, 0, 0]). It used to render black: Phong lighting had no emissive term.
+        Path glb = square("exit-sign", Material.opaque("exit", 0, 0, 0).withEmissive(1, 0, 0), true);
+        for (boolean lights : new boolean[] {true, false}) {
+            BufferedImage img = render(glb, DisplayStyle.DEFAULT, lights, new Vector3f(0, 0, 3), new Vector3f(0, 0, -1),
+                    "exit-sign-lights-" + (lights ? "on" : "off"));
+            int[] c = rgb(img, W / 2, H / 2);
+            assertThat(c[0]).as("lights %s: %s", lights, List.of(c[0], c[1], c[2])).isGreaterThanOrEqualTo(250);
+            assertThat(c[1]).as("lights %s: green", lights).isLessThanOrEqualTo(8);
+            assertThat(c[2]).as("lights %s: blue", lights).isLessThanOrEqualTo(8);
+            assertThat(GlTestSupport.count(img, 255, 0, 0, 8)).as("red pixels").isGreaterThan(W * H / 4);
+        }
+    }
+
+    @Test
+    void anEmissiveColourIsAddedOnceToTheLitColourUnderSeveralLights() throws IOException {
+        // grey lit by the scene's ambient, sun and fill (two passes of jME's lighting), and the same grey giving
+        // off (0.4, 0, 0): the red channel is higher by 0.4 (102 of 255), not by 0.4 per light, and nothing else
+        Path plain = square("grey", Material.opaque("grey", 0.3f, 0.3f, 0.3f), true);
+        Path glowing = square("grey-glowing", Material.opaque("grey", 0.3f, 0.3f, 0.3f).withEmissive(0.4f, 0, 0), true);
+        Vector3f eye = new Vector3f(0, 0, 3);
+        Vector3f look = new Vector3f(0, 0, -1);
+        int[] a = rgb(render(plain, DisplayStyle.DEFAULT, eye, look, "grey-lit"), W / 2, H / 2);
+        int[] b = rgb(render(glowing, DisplayStyle.DEFAULT, eye, look, "grey-lit-glowing"), W / 2, H / 2);
+        assertThat(a[0]).as("lit grey " + List.of(a[0], a[1], a[2])).isBetween(30, 150);
+        assertThat(b[0] - a[0]).as("red added " + List.of(b[0], b[1], b[2])).isBetween(99, 105);
+        assertThat(b[1]).isCloseTo(a[1], org.assertj.core.api.Assertions.within(1));
+        assertThat(b[2]).isCloseTo(a[2], org.assertj.core.api.Assertions.within(1));
+    }
+
+    @Test
+    void jmesLoaderDrawsTheExitSignRedToo() throws IOException {
+        // without normals the file goes to jME's own loader (PBR materials), which has an emissive term
+        Path glb = square("exit-sign-no-normals", Material.opaque("exit", 0, 0, 0).withEmissive(1, 0, 0), false);
+        assertThat(new GlbLoader(new com.jme3.asset.DesktopAssetManager(true)).load(glb).reader())
+                .isEqualTo(GlbLoader.JME_READER);
+        BufferedImage img = render(glb, DisplayStyle.DEFAULT, new Vector3f(0, 0, 3), new Vector3f(0, 0, -1),
+                "exit-sign-jme-loader");
+        int[] c = rgb(img, W / 2, H / 2);
+        assertThat(c[0]).as(List.of(c[0], c[1], c[2]).toString()).isGreaterThanOrEqualTo(250);
+        assertThat(c[1]).isLessThanOrEqualTo(8);
+        assertThat(c[2]).isLessThanOrEqualTo(8);
     }
 }

@@ -70,7 +70,11 @@ class VrmlInstancingTest {
     }
 
     private static List<?> array(GlbFile f, String key) {
-        return f.json().get(key) instanceof List<?> l ? l : List.of();
+        return switch (key) {
+            case "meshes" -> f.gltf().meshes();
+            case "nodes" -> f.gltf().nodes();
+            default -> throw new IllegalArgumentException(key);
+        };
     }
 
     @Test
@@ -90,10 +94,9 @@ class VrmlInstancingTest {
         assertThat(array(copied, "meshes")).hasSize(CHAIRS);
         // a named group per seat, and under it a node per use of the chair
         assertThat(array(shared, "nodes")).hasSize(2 * CHAIRS);
-        for (Object o : array(shared, "nodes")) {
-            Map<?, ?> n = (Map<?, ?>) o;
-            if ("Chair".equals(n.get("name"))) {
-                assertThat(n.get("mesh")).isEqualTo(0.0);
+        for (org.indoorar.gltf.model.GltfNode n : shared.gltf().nodes()) {
+            if ("Chair".equals(n.name())) {
+                assertThat(n.mesh()).isZero();
             }
         }
         assertThat(shared.namedNodes()).hasSize(2 * CHAIRS).containsOnlyOnce("Seat_0", "Seat_49");
@@ -175,14 +178,10 @@ class VrmlInstancingTest {
             }
         }
         // the mirrored uses' nodes keep a positive determinant: their mesh is the mirrored chair
-        for (Object o : array(f, "nodes")) {
-            Map<?, ?> n = (Map<?, ?>) o;
-            if (n.get("scale") instanceof List<?> s) {
-                double det = 1;
-                for (Object v : s) {
-                    det *= ((Number) v).doubleValue();
-                }
-                assertThat(det).as("node %s scale", n).isPositive();
+        for (org.indoorar.gltf.model.GltfNode n : f.gltf().nodes()) {
+            if (n.scale() != null) {
+                double det = n.scale()[0] * n.scale()[1] * n.scale()[2];
+                assertThat(det).as("node %s scale", n.name()).isPositive();
             }
         }
     }

@@ -44,10 +44,7 @@ class VrmlTextTest {
         assertThat(r.warnings()).noneMatch(w -> w.message().contains("Text"));
         GlbFile g = GlbFile.read(glb);
         assertThat(g.namedNodes()).contains("Label_H819");
-        @SuppressWarnings("unchecked")
-        List<Map<String, Object>> nodes = (List<Map<String, Object>>) g.json().get("nodes");
-        Map<?, ?> text = nodes.stream().map(n -> (Map<?, ?>) n.get("extras")).filter(e -> e != null
-                && e.containsKey(VrmlToGltf.TEXT_EXTRA)).map(e -> (Map<?, ?>) e.get(VrmlToGltf.TEXT_EXTRA))
+        Map<?, ?> text = g.gltf().nodes().stream().map(n -> n.extras()).filter(e -> e.containsKey(VrmlToGltf.TEXT_EXTRA)).map(e -> (Map<?, ?>) e.get(VrmlToGltf.TEXT_EXTRA))
                 .findFirst().orElseThrow();
         assertThat(text.get("lines")).isEqualTo(List.of("H-819", "Lab"));
         assertThat(((Number) text.get("size")).doubleValue()).isEqualTo(0.3);

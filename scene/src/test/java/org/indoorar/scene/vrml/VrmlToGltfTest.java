@@ -283,9 +283,8 @@ class VrmlToGltfTest {
         assertThat(maxU).isCloseTo(2f, within(1e-6f));
 
         GlbFile info = GlbFile.read(out);
-        @SuppressWarnings("unchecked")
-        java.util.Map<String, Object> ext = (java.util.Map<String, Object>) info.json().get("extensions");
-        assertThat(ext.toString()).contains("point").contains("spot").contains("outerConeAngle=0.5");
+        assertThat(info.gltf().lights()).extracting(org.indoorar.gltf.model.GltfLight::type).contains("point", "spot");
+        assertThat(info.gltf().lights()).anySatisfy(l -> assertThat(l.outerConeAngle()).isEqualTo(0.5));
         List<com.jme3.light.Light> lights = new ArrayList<>();
         root.depthFirstTraversal(s -> s.getLocalLightList().forEach(lights::add));
         assertThat(lights).extracting(com.jme3.light.Light::getType)

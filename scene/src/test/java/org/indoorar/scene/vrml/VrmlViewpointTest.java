@@ -12,6 +12,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import org.indoorar.gltf.GlbFile;
+import org.indoorar.gltf.model.GltfCamera;
+import org.indoorar.gltf.model.GltfNode;
 import org.joml.Quaterniond;
 import org.joml.Vector3d;
 import org.junit.jupiter.api.Test;
@@ -38,19 +40,10 @@ class VrmlViewpointTest {
         return (Map<String, Object>) o;
     }
 
-    private static double[] doubles(Object list) {
-        List<?> l = (List<?>) list;
-        double[] d = new double[l.size()];
-        for (int i = 0; i < d.length; i++) {
-            d[i] = ((Number) l.get(i)).doubleValue();
-        }
-        return d;
-    }
-
-    private static Map<String, Object> node(GlbFile f, String name) {
-        for (Object o : (List<?>) f.json().get("nodes")) {
-            if (name.equals(map(o).get("name"))) {
-                return map(o);
+    private static GltfNode node(GlbFile f, String name) {
+        for (GltfNode n : f.gltf().nodes()) {
+            if (name.equals(n.name())) {
+                return n;
             }
         }
         throw new AssertionError("no node " + name);
@@ -64,39 +57,39 @@ class VrmlViewpointTest {
         VrmlToGltf.convert(in, out, ConvertOptions.defaults());
         GlbFile f = GlbFile.read(out);
 
-        List<?> cameras = (List<?>) f.json().get("cameras");
+        List<GltfCamera> cameras = f.gltf().cameras();
         assertThat(cameras).hasSize(2);
-        Map<String, Object> door = node(f, "Door");
-        Map<String, Object> window = node(f, "Window");
-        Map<String, Object> doorCam = map(cameras.get(((Number) door.get("camera")).intValue()));
-        Map<String, Object> windowCam = map(cameras.get(((Number) window.get("camera")).intValue()));
-        assertThat(doorCam.get("type")).isEqualTo("perspective");
-        assertThat(doorCam.get("name")).isEqualTo("Door");
-        Map<String, Object> dp = map(doorCam.get("perspective"));
-        Map<String, Object> wp = map(windowCam.get("perspective"));
-        assertThat((Double) dp.get("yfov")).isCloseTo(0.785398, within(1e-6)); // VRML's default fieldOfView
-        assertThat((Double) wp.get("yfov")).isCloseTo(1.2, within(1e-6));
-        assertThat((Double) dp.get("znear")).isCloseTo(0.25, within(1e-7)); // half the avatar's collision radius
-        assertThat((Double) dp.get("zfar")).isCloseTo(200, within(1e-4)); // visibilityLimit
-        assertThat(dp).doesNotContainKey("aspectRatio");
+        GltfNode door = node(f, "Door");
+        GltfNode window = node(f, "Window");
+        GltfCamera doorCam = cameras.get(door.camera());
+        GltfCamera windowCam = cameras.get(window.camera());
+        assertThat(doorCam.type()).isEqualTo("perspective");
+        assertThat(doorCam.name()).isEqualTo("Door");
+        GltfCamera.Perspective dp = doorCam.perspective();
+        GltfCamera.Perspective wp = windowCam.perspective();
+        assertThat(dp.yfov()).isCloseTo(0.785398, within(1e-6)); // VRML's default fieldOfView
+        assertThat(wp.yfov()).isCloseTo(1.2, within(1e-6));
+        assertThat(dp.znear()).isCloseTo(0.25, within(1e-7)); // half the avatar's collision radius
+        assertThat(dp.zfar()).isCloseTo(200, within(1e-4)); // visibilityLimit
+        assertThat(dp.aspectRatio()).isZero(); // not written: the viewport's
 
-        assertThat(doubles(door.get("translation"))).containsExactly(new double[] {1, 1.6, 5}, within(1e-12));
-        assertThat(door).doesNotContainKey("rotation");
+        assertThat(door.translation()).containsExactly(new double[] {1, 1.6, 5}, within(1e-12));
+        assertThat(door.rotation()).isNull();
         // Window: (0, 1.6, 2) turned a quarter about y is (2, 1.6, 0), then moved 10 along x
-        assertThat(doubles(window.get("translation"))).containsExactly(new double[] {12, 1.6, 0}, within(1e-9));
+        assertThat(window.translation()).containsExactly(new double[] {12, 1.6, 0}, within(1e-9));
         Quaterniond expected = new Quaterniond().rotationY(Math.PI / 2).rotateX(-0.3);
-        assertThat(doubles(window.get("rotation")))
+        assertThat(window.rotation())
                 .containsExactly(new double[] {expected.x, expected.y, expected.z, expected.w}, within(1e-9));
         // looking down the camera's -z: toward -x (the quarter turn), a little down (the -0.3 tilt)
-        double[] q = doubles(window.get("rotation"));
+        double[] q = window.rotation();
         Vector3d view = new Quaterniond(q[0], q[1], q[2], q[3]).transform(new Vector3d(0, 0, -1));
         assertThat(new double[] {view.x, view.y, view.z})
                 .containsExactly(new double[] {-Math.cos(0.3), -Math.sin(0.3), 0}, within(1e-9));
 
-        Map<String, Object> vp = map(map(window.get("extras")).get("indoorar:viewpoint"));
+        Map<String, Object> vp = map(window.extras().get("indoorar:viewpoint"));
         assertThat(vp).containsEntry("description", "By the window").containsEntry("jump", false);
         assertThat((Double) vp.get("fieldOfView")).isCloseTo(1.2, within(1e-12));
-        assertThat(map(map(door.get("extras")).get("indoorar:viewpoint"))).containsEntry("jump", true);
+        assertThat(map(door.extras().get("indoorar:viewpoint"))).containsEntry("jump", true);
 
         List<GlbFile.CameraNode> views = f.cameras();
         assertThat(views).extracting(GlbFile.CameraNode::name).containsExactly("Door", "Window");

@@ -88,8 +88,8 @@ class Xj3dSuiteTest {
         for (String f : new String[] {"Appearance/Texture-gif.wrl", "Appearance/Texture-png.wrl"}) {
             Path out = dir.resolve(Path.of(f).getFileName() + ".glb");
             VrmlToGltf.convert(root.resolve(f), out, ConvertOptions.defaults());
-            Object images = GlbFile.read(out).json().get("images");
-            assertThat(images).as(f).asString().contains("image/png");
+            assertThat(GlbFile.read(out).gltf().images()).as(f)
+                    .extracting(org.indoorar.gltf.model.GltfImage::mimeType).contains("image/png");
         }
         ConversionReport missing = VrmlToGltf.convert(root.resolve("Appearance/missing-texture.wrl"),
                 dir.resolve("missing.glb"), ConvertOptions.defaults());
