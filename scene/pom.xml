@@ -11,6 +11,13 @@
   <artifactId>indoorar-scene</artifactId>
   <name>IndoorAR scene: VRML97 to glTF, the jME scene graph, augmentations, picking</name>
 
+  <!-- jazzer-junit brings JUnit 5.9: keep every JUnit artifact at the build's version -->
+  <dependencyManagement>
+    <dependencies>
+      <dependency><groupId>org.junit</groupId><artifactId>junit-bom</artifactId><version>${junit.version}</version><type>pom</type><scope>import</scope></dependency>
+    </dependencies>
+  </dependencyManagement>
+
   <dependencies>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-config</artifactId></dependency>
@@ -22,5 +29,6 @@
     <dependency><groupId>org.joml</groupId><artifactId>joml</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><type>test-jar</type><scope>test</scope></dependency>
+    <dependency><groupId>com.code-intelligence</groupId><artifactId>jazzer-junit</artifactId><scope>test</scope></dependency>
   </dependencies>
 </project>

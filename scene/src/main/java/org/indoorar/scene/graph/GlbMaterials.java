@@ -15,8 +15,11 @@ import java.io.IOException;
 import java.nio.FloatBuffer;
 import java.nio.file.Path;
 import java.util.HashMap;
+import java.util.Iterator;
 import java.util.Map;
 import javax.imageio.ImageIO;
+import javax.imageio.ImageReader;
+import javax.imageio.stream.ImageInputStream;
 import org.indoorar.gltf.AlphaMode;
 import org.indoorar.gltf.GltfException;
 import org.indoorar.gltf.Texture.TextureTransform;
@@ -45,6 +48,9 @@ import org.indoorar.gltf.model.GltfTextureRef;
  * image's top-left corner, which is where OpenGL puts the first row uploaded.
  */
 final class GlbMaterials {
+
+    /** The most pixels an embedded image may have: 8192 x 8192 (256 MiB decoded). */
+    static final long MAX_TEXTURE_PIXELS = 8192L * 8192;
 
     private final AssetManager assets;
     private final Path file;
@@ -166,18 +172,8 @@ final class GlbMaterials {
         }
         GltfTexture t = g.textures().get(index);
         GltfImage im = g.images().get(t.source());
-        BufferedImage img;
-        try {
-            img = ImageIO.read(new ByteArrayInputStream(buffers.bytes(im.bufferView())));
-        } catch (IOException | RuntimeException e) {
-            // ImageIO throws IIOException, and for some broken files runtime exceptions from its plugins
-            throw GltfException.atByte(file, buffers.fileOffset(im.bufferView()), "images[" + t.source()
-                    + "]: cannot be decoded (" + im.mimeType() + "): " + e.getMessage());
-        }
-        if (img == null) {
-            throw GltfException.atByte(file, buffers.fileOffset(im.bufferView()), "images[" + t.source()
-                    + "]: not an image ImageIO can decode (" + im.mimeType() + ")");
-        }
+        BufferedImage img = decode(buffers.bytes(im.bufferView()), "images[" + t.source() + "] (" + im.mimeType() + ")",
+                buffers.fileOffset(im.bufferView()));
         Image jme = new AWTLoader().load(img, false);
         Texture2D tex = new Texture2D(jme);
         tex.setName(im.name() != null ? im.name() : "image-" + t.source());
@@ -195,6 +191,37 @@ final class GlbMaterials {
         });
         textureCache.put(index, tex);
         return tex;
+    }
+
+    /**
+     * Decodes an embedded image with ImageIO, refusing one of more than {@link #MAX_TEXTURE_PIXELS}
+     * before it is decoded (its size is read from its header).
+     */
+    private BufferedImage decode(byte[] bytes, String what, long at) {
+        try (ImageInputStream in = ImageIO.createImageInputStream(new ByteArrayInputStream(bytes))) {
+            Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
+            if (!readers.hasNext()) {
+                throw GltfException.atByte(file, at, what + ": not an image ImageIO can decode");
+            }
+            ImageReader reader = readers.next();
+            try {
+                reader.setInput(in, true, true);
+                long pixels = (long) reader.getWidth(0) * reader.getHeight(0);
+                if (pixels > MAX_TEXTURE_PIXELS) {
+                    throw GltfException.atByte(file, at, what + ": " + reader.getWidth(0) + " x " + reader.getHeight(0)
+                            + " pixels, more than the " + MAX_TEXTURE_PIXELS + " (8192 x 8192) a texture may have");
+                }
+                return reader.read(0);
+            } finally {
+                reader.dispose();
+            }
+        } catch (IOException | RuntimeException e) {
+            // ImageIO throws IIOException, and for some broken files runtime exceptions from its plugins
+            if (e instanceof GltfException g) {
+                throw g;
+            }
+            throw GltfException.atByte(file, at, what + ": cannot be decoded: " + e.getMessage());
+        }
     }
 
     private static Texture.WrapMode wrap(int gl) {

@@ -375,4 +375,29 @@ class GlbSceneReaderTest {
         assertThat(SceneGraphTest.geometryOf(sg.model(), "Exit").getMaterial().getParam("Color").getValue())
                 .isEqualTo(new ColorRGBA(1, 0, 0, 1));
     }
+
+    @Test
+    void aTextureOfTooManyPixelsIsRefusedBeforeItIsDecoded() throws IOException {
+        // a 4 x 4 PNG whose header says 20,000 x 20,000 pixels (1.6 GB decoded)
+        java.awt.image.BufferedImage img = new java.awt.image.BufferedImage(4, 4, java.awt.image.BufferedImage.TYPE_INT_RGB);
+        java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
+        javax.imageio.ImageIO.write(img, "png", out);
+        byte[] png = out.toByteArray();
+        java.nio.ByteBuffer ihdr = java.nio.ByteBuffer.wrap(png); // signature (8), length (4), "IHDR", width, height
+        ihdr.putInt(16, 20_000).putInt(20, 20_000);
+        java.util.zip.CRC32 crc = new java.util.zip.CRC32();
+        crc.update(png, 12, 17);
+        ihdr.putInt(29, (int) crc.getValue());
+        GltfBuilder b = new GltfBuilder();
+        int mat = b.addMaterial(Material.opaque("poster", 1, 1, 1).withTexture(org.indoorar.gltf.Texture.of(png, "image/png")));
+        float[] n = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+        float[] uv = {0, 0, 1, 0, 1, 1, 0, 1};
+        b.addNode(Node.ofMesh("Poster", b.addMesh(org.indoorar.gltf.Mesh.of("p", new Primitive(
+                org.indoorar.gltf.PrimitiveMode.TRIANGLES, square(0), n, uv, null, new int[] {0, 1, 2, 0, 2, 3}, mat)))));
+        Path f = dir.resolve("huge-texture.glb");
+        b.write(f);
+        assertThatThrownBy(() -> new GlbLoader(assets).load(f)).isInstanceOf(GltfException.class)
+                .hasMessageContaining("huge-texture.glb: byte ").hasMessageContaining("images[0] (image/png): 20000 x 20000 pixels, "
+                        + "more than the 67108864 (8192 x 8192) a texture may have");
+    }
 }

@@ -39,9 +39,9 @@ public final class ModelInfoCommand implements Callable<Integer> {
         }
         GlbFile g;
         try {
-            g = GlbFile.read(file);
+            g = GlbFile.read(file); // a file that is not a valid .glb is a GltfException: bad input, exit 2
         } catch (IOException e) {
-            throw new UserError(e.getMessage(), e);
+            throw new UserError(file + ": cannot be read: " + e.getMessage(), e);
         }
         PrintWriter o = spec.commandLine().getOut();
         Origin or = g.origin();
@@ -62,12 +62,7 @@ public final class ModelInfoCommand implements Callable<Integer> {
             o.println(String.format(Locale.ROOT, "bounds (world, m): E %.3f .. %.3f, N %.3f .. %.3f, H %.3f .. %.3f",
                     lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z()));
         }
-        java.util.List<GlbFile.CameraNode> cams;
-        try {
-            cams = g.cameras();
-        } catch (IllegalStateException e) {
-            throw new UserError(file + ": " + e.getMessage(), e);
-        }
+        java.util.List<GlbFile.CameraNode> cams = g.cameras();
         o.println("viewpoints: " + cams.size() + (cams.isEmpty() ? "" : " (render --viewpoint NAME)"));
         for (GlbFile.CameraNode c : cams) {
             double[] p = c.position();

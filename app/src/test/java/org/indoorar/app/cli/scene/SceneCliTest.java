@@ -141,4 +141,46 @@ class SceneCliTest {
         assertThat(r.out()).contains("placement: p.glb.placement (rotation 90.0000 deg, scale 1.000000, "
                 + "translation E 297000.000 N 5039000.000 H 20.000)");
     }
+
+    /** Writes a .glb of a JSON text and no BIN chunk. */
+    private static Path glb(Path file, String json) throws Exception {
+        try (var ch = java.nio.channels.FileChannel.open(file, java.nio.file.StandardOpenOption.CREATE,
+                java.nio.file.StandardOpenOption.WRITE)) {
+            org.indoorar.gltf.io.GlbContainer.write(ch, json.getBytes(java.nio.charset.StandardCharsets.UTF_8), null);
+        }
+        return file;
+    }
+
+    @Test
+    void infoOnHostileGlbExitsTwoWithTheLimit() throws Exception {
+        // a JSON chunk nested 100,000 deep, and a chain of 100,000 nodes: each ended in a StackOverflowError, exit 1
+        Path deep = glb(dir.resolve("deep.glb"), "{\"asset\":{\"version\":\"2.0\",\"extras\":{\"x\":"
+                + "[".repeat(100_000) + "]".repeat(100_000) + "}}}");
+        CliRun r = CliRun.of("model", "info", deep.toString());
+        assertThat(r.exitCode()).as(r.err()).isEqualTo(2);
+        assertThat(r.err()).contains("deep.glb:1:").contains("JSON chunk: the JSON nests more than 128 levels deep");
+
+        StringBuilder nodes = new StringBuilder();
+        for (int i = 0; i < 100_000; i++) {
+            nodes.append(i > 0 ? "," : "").append(i + 1 < 100_000 ? "{\"children\":[" + (i + 1) + "]}" : "{}");
+        }
+        Path chain = glb(dir.resolve("chain.glb"), "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],"
+                + "\"nodes\":[" + nodes + "]}");
+        r = CliRun.of("model", "info", chain.toString());
+        assertThat(r.exitCode()).as(r.err()).isEqualTo(2);
+        assertThat(r.err()).contains("chain.glb:1:").contains("nodes[1000] is nested 1001 deep: more than the 1000 "
+                + "levels of nodes a model may have");
+        assertThat(r.err().lines().count()).as("one line, no stack trace").isEqualTo(1);
+    }
+
+    @Test
+    void infoOnACorruptGlbExitsTwoWithTheByte() throws Exception {
+        Path glb = glb(dir.resolve("bad-version.glb"), "{\"asset\":{\"version\":\"2.0\"}}");
+        byte[] b = Files.readAllBytes(glb);
+        b[4] = 3;
+        Files.write(glb, b);
+        CliRun r = CliRun.of("model", "info", glb.toString());
+        assertThat(r.exitCode()).isEqualTo(2);
+        assertThat(r.err()).contains("bad-version.glb: byte 4: glTF binary version 3, only version 2 is read");
+    }
 }
