@@ -198,9 +198,18 @@ public final class GltfChecks {
         }
         for (int i = 0; i < g.lights().size(); i++) {
             GltfLight l = g.lights().get(i);
+            String what = "KHR_lights_punctual lights[" + i + "]";
             if (!List.of("directional", "point", "spot").contains(l.type())) {
-                throw error(l.at(), "KHR_lights_punctual lights[" + i + "].type is " + l.type()
-                        + ", not directional, point or spot");
+                throw error(l.at(), what + ".type is " + l.type() + ", not directional, point or spot");
+            }
+            if (l.intensity() < 0 || l.range() < 0) {
+                throw error(l.at(), what + ": intensity and range may not be negative, got " + l.intensity() + " and "
+                        + l.range());
+            }
+            if (!(l.innerConeAngle() >= 0 && l.innerConeAngle() <= l.outerConeAngle()
+                    && l.outerConeAngle() <= Math.PI / 2)) {
+                throw error(l.at(), what + ": the spot's cone angles must satisfy 0 <= inner <= outer <= pi/2, got "
+                        + l.innerConeAngle() + " and " + l.outerConeAngle());
             }
         }
     }

@@ -72,4 +72,14 @@ class GltfChecksTest {
         Gltf g = Glb.of(NAME, HandMadeGlb.bytes(HandMadeGlb.chainJson(GltfLimits.MAX_NODE_DEPTH), null)).gltf();
         assertThat(g.nodes()).hasSize(GltfLimits.MAX_NODE_DEPTH);
     }
+
+    @Test
+    void lightsKeepToTheExtensionsRanges() {
+        String light = ASSET + "\"extensions\":{\"KHR_lights_punctual\":{\"lights\":[%s]}}}";
+        assertThat(error(light.formatted("{\"type\":\"spot\",\"spot\":{\"outerConeAngle\":2}}")))
+                .hasMessageContaining("lights[0]: the spot's cone angles must satisfy 0 <= inner <= outer <= pi/2");
+        assertThat(error(light.formatted("{\"type\":\"point\",\"range\":-1}")))
+                .hasMessageContaining("lights[0]: intensity and range may not be negative");
+        assertThat(error(light.formatted("{\"type\":\"area\"}"))).hasMessageContaining("not directional, point or spot");
+    }
 }
