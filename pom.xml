@@ -55,6 +55,8 @@
 
   <dependencyManagement>
     <dependencies>
+      <!-- every JUnit artifact at the build's version (jazzer-junit brings JUnit 5.9 pieces) -->
+      <dependency><groupId>org.junit</groupId><artifactId>junit-bom</artifactId><version>${junit.version}</version><type>pom</type><scope>import</scope></dependency>
       <!-- our modules -->
       <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><version>${project.version}</version></dependency>
       <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><version>${project.version}</version><type>test-jar</type></dependency>
@@ -95,7 +97,6 @@
       <dependency><groupId>org.slf4j</groupId><artifactId>jul-to-slf4j</artifactId><version>${slf4j.version}</version></dependency>
       <dependency><groupId>ch.qos.logback</groupId><artifactId>logback-classic</artifactId><version>${logback.version}</version></dependency>
       <!-- tests -->
-      <dependency><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter</artifactId><version>${junit.version}</version></dependency>
       <dependency><groupId>org.assertj</groupId><artifactId>assertj-core</artifactId><version>${assertj.version}</version></dependency>
       <dependency><groupId>com.tngtech.archunit</groupId><artifactId>archunit-junit5</artifactId><version>${archunit.version}</version></dependency>
       <dependency><groupId>com.code-intelligence</groupId><artifactId>jazzer-junit</artifactId><version>${jazzer.version}</version></dependency>

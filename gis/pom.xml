@@ -11,14 +11,6 @@
   <artifactId>indoorar-gis</artifactId>
   <name>IndoorAR GIS: building layers, CRS, extrusion, 2D maps, track layers</name>
 
-  <dependencyManagement>
-    <dependencies>
-      <!-- jazzer-junit brings JUnit 5.9 artifacts; keep every JUnit artifact at the build's version. -->
-      <dependency><groupId>org.junit</groupId><artifactId>junit-bom</artifactId><version>${junit.version}</version>
-        <type>pom</type><scope>import</scope></dependency>
-    </dependencies>
-  </dependencyManagement>
-
   <dependencies>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-gltf</artifactId></dependency>

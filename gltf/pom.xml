@@ -11,12 +11,6 @@
   <artifactId>indoorar-gltf</artifactId>
   <name>IndoorAR glTF: the glTF 2.0 model, .glb reading and writing</name>
 
-  <!-- jazzer-junit brings JUnit 5.9: keep every JUnit artifact at the build's version -->
-  <dependencyManagement>
-    <dependencies>
-      <dependency><groupId>org.junit</groupId><artifactId>junit-bom</artifactId><version>${junit.version}</version><type>pom</type><scope>import</scope></dependency>
-    </dependencies>
-  </dependencyManagement>
 
   <dependencies>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId></dependency>

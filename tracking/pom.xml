@@ -20,12 +20,6 @@
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><type>test-jar</type><scope>test</scope></dependency>
     <!-- Fuzz tests. Jazzer's own JUnit (5.9) is left out: the build's JUnit is newer, and two versions of it on the
          test class path break the launcher. -->
-    <dependency>
-      <groupId>com.code-intelligence</groupId><artifactId>jazzer-junit</artifactId><scope>test</scope>
-      <exclusions>
-        <exclusion><groupId>org.junit.jupiter</groupId><artifactId>*</artifactId></exclusion>
-        <exclusion><groupId>org.junit.platform</groupId><artifactId>*</artifactId></exclusion>
-      </exclusions>
-    </dependency>
+    <dependency><groupId>com.code-intelligence</groupId><artifactId>jazzer-junit</artifactId><scope>test</scope></dependency>
   </dependencies>
 </project>
