@@ -1,65 +1,63 @@
-// The per-pixel path of jME's Common/MatDefs/Light/Lighting.frag (jME 3.8; BSD licence) for what
-// IndoorAR's .glb reader sets (material colours, a diffuse map, vertex colours, alpha discard), plus
-// the emitted colour. jME draws one pass per light and adds them up; each pass adds its share of the
-// emitted colour (g_EmissiveShare, 1 / passes, set by EmissiveLightingLogic), so the sum holds it once.
+// IndoorAR's lit surface with an emitted colour (exit signs, lamps): the fragment stage behind
+// jME's per-pixel Phong vertex stage (Common/MatDefs/Light/Lighting.vert, used as it is, so the
+// varyings below are the ones it writes). jME draws a multi-pass material once per light and adds
+// the passes; this stage shades the pass's one light with jME's Blinn-Phong library and adds its
+// share of the emitted colour (g_EmissiveShare = 1 / passes, set by EmissiveLighting's logic), so
+// the sum of the passes holds the emitted colour exactly once, lit by nothing.
 #import "Common/ShaderLib/GLSLCompat.glsllib"
 #import "Common/ShaderLib/BlinnPhongLighting.glsllib"
 #import "Common/ShaderLib/Lighting.glsllib"
 
+// written by the vertex stage
 varying vec2 texCoord;
-
-varying vec3 AmbientSum;
-varying vec4 DiffuseSum;
-varying vec3 SpecularSum;
-
-uniform vec4 g_LightDirection;
+varying vec3 AmbientSum;   // ambient light times the material's ambient (black after the first pass)
+varying vec4 DiffuseSum;   // light colour times the material's diffuse; alpha is the material's
+varying vec3 SpecularSum;  // light colour times the material's specular
 varying vec3 vViewDir;
-varying vec4 vLightDir;
+varying vec4 vLightDir;    // towards the light; w is the distance attenuation
 varying vec3 lightVec;
 varying vec3 vNormal;
 
-#ifdef DIFFUSEMAP
-  uniform sampler2D m_DiffuseMap;
-#endif
-
-uniform float m_AlphaDiscardThreshold;
+uniform vec4 g_LightDirection;  // a spot light's axis and cone; w is 0 for other lights
 uniform float m_Shininess;
+uniform float m_AlphaDiscardThreshold;
 uniform vec4 m_Emissive;
 uniform float g_EmissiveShare;
+#ifdef DIFFUSEMAP
+uniform sampler2D m_DiffuseMap;
+#endif
 
-void main(){
-    #ifdef DIFFUSEMAP
-      vec4 diffuseColor = texture2D(m_DiffuseMap, texCoord);
-    #else
-      vec4 diffuseColor = vec4(1.0);
-    #endif
+// The surface's own colour: its texture, or white (the material colours are in the sums).
+vec4 surface() {
+#ifdef DIFFUSEMAP
+    return texture2D(m_DiffuseMap, texCoord);
+#else
+    return vec4(1.0);
+#endif
+}
 
-    float alpha = DiffuseSum.a * diffuseColor.a;
-    #ifdef DISCARD_ALPHA
-        if(alpha < m_AlphaDiscardThreshold){
-            discard;
-        }
-    #endif
-
-    vec3 emitted = m_Emissive.rgb * g_EmissiveShare;
-    vec3 normal = normalize(vNormal);
-    vec4 lightDir = vLightDir;
-    lightDir.xyz = normalize(lightDir.xyz);
-    vec3 viewDir = normalize(vViewDir);
-    float spotFallOff = 1.0;
-    if(g_LightDirection.w != 0.0){
-        spotFallOff = computeSpotFalloff(g_LightDirection, lightVec);
-        if(spotFallOff <= 0.0){
-            gl_FragColor.rgb = AmbientSum * diffuseColor.rgb + emitted;
-            gl_FragColor.a = alpha;
-            return;
+// How much of this pass's light the point takes: (diffuse, specular); none outside a spot's cone.
+vec2 reach() {
+    float cone = 1.0;
+    if (g_LightDirection.w != 0.0) {
+        cone = computeSpotFalloff(g_LightDirection, lightVec);
+        if (cone <= 0.0) {
+            return vec2(0.0);
         }
     }
+    return computeLighting(normalize(vNormal), normalize(vViewDir), normalize(vLightDir.xyz),
+                           vLightDir.w * cone, m_Shininess);
+}
 
-    vec2 light = computeLighting(normal, viewDir, lightDir.xyz, lightDir.w * spotFallOff, m_Shininess);
-    gl_FragColor.rgb = AmbientSum * diffuseColor.rgb
-                     + DiffuseSum.rgb * diffuseColor.rgb * vec3(light.x)
-                     + SpecularSum * vec3(light.y)
-                     + emitted;
-    gl_FragColor.a = alpha;
+void main() {
+    vec4 own = surface();
+    float alpha = DiffuseSum.a * own.a;
+#ifdef DISCARD_ALPHA
+    if (alpha < m_AlphaDiscardThreshold) {
+        discard;
+    }
+#endif
+    vec2 k = reach();
+    vec3 lit = (AmbientSum + DiffuseSum.rgb * k.x) * own.rgb + SpecularSum * k.y;
+    gl_FragColor = vec4(lit + m_Emissive.rgb * g_EmissiveShare, alpha);
 }
