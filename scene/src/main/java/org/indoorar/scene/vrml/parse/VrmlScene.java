@@ -1,8 +1,10 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.parse;
 
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
+import org.indoorar.scene.vrml.SourcePos;
+import org.indoorar.scene.vrml.VrmlWarning;
 
 /**
  * A parsed VRML97 file.

@@ -1,4 +1,4 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.parse;
 
 import java.util.Collections;
 import java.util.LinkedHashMap;

@@ -1,19 +1,19 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.geometry;
 
 /**
  * VRML97's built-in geometry as {@link FaceSet}s in the node's local frame, with normals and the
  * texture mapping of the specification (t up). Round shapes use {@link #SEGMENTS} segments.
  */
-final class Shapes {
+public final class Shapes {
 
     /** Segments around a sphere, cylinder or cone. */
-    static final int SEGMENTS = 32;
+    public static final int SEGMENTS = 32;
 
     private Shapes() {
     }
 
     /** A box of the given size, centred on the origin. */
-    static FaceSet box(double sx, double sy, double sz) {
+    public static FaceSet box(double sx, double sy, double sz) {
         double x = sx / 2;
         double y = sy / 2;
         double z = sz / 2;
@@ -44,7 +44,7 @@ final class Shapes {
     }
 
     /** A sphere of radius r; the texture seam is on the -z side, s grows counter-clockwise seen from +y. */
-    static FaceSet sphere(double r) {
+    public static FaceSet sphere(double r) {
         int n = SEGMENTS;
         int m = SEGMENTS / 2;
         FaceSetBuilder b = new FaceSetBuilder();
@@ -82,12 +82,12 @@ final class Shapes {
     }
 
     /** A cylinder along y, centred on the origin. */
-    static FaceSet cylinder(double radius, double height, boolean side, boolean top, boolean bottom) {
+    public static FaceSet cylinder(double radius, double height, boolean side, boolean top, boolean bottom) {
         return coneOrCylinder(radius, radius, height, side, top, bottom);
     }
 
     /** A cone along y, apex up, centred on the origin. */
-    static FaceSet cone(double bottomRadius, double height, boolean side, boolean bottom) {
+    public static FaceSet cone(double bottomRadius, double height, boolean side, boolean bottom) {
         return coneOrCylinder(bottomRadius, 0, height, side, false, bottom);
     }
 

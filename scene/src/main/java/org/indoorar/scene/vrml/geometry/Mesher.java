@@ -1,4 +1,4 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.geometry;
 
 import java.util.Arrays;
 
@@ -8,21 +8,21 @@ import java.util.Arrays;
  * the crease angle), colour and texture coordinate, and merges corners whose attributes are all
  * equal into one vertex. Clockwise input ({@code ccw FALSE}) is turned counter-clockwise.
  */
-final class Mesher {
+public final class Mesher {
 
     private Mesher() {
     }
 
     /** Thrown for an index outside its array; the message says which. */
-    static final class BadIndexException extends Exception {
+    public static final class BadIndexException extends Exception {
         private static final long serialVersionUID = 1L;
 
-        BadIndexException(String message) {
+        public BadIndexException(String message) {
             super(message);
         }
     }
 
-    static MeshData mesh(FaceSet fs, float alpha) throws BadIndexException {
+    public static MeshData mesh(FaceSet fs, float alpha) throws BadIndexException {
         final double[] xyz = fs.coords();
         final int[] ci = fs.coordIndex();
         final int points = xyz.length / 3;

@@ -1,6 +1,8 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.parse;
 
 import java.nio.file.Path;
+import org.indoorar.scene.vrml.SourcePos;
+import org.indoorar.scene.vrml.VrmlException;
 
 /**
  * The VRML97 classic-encoding tokenizer: comments ({@code #} to end of line) and commas are

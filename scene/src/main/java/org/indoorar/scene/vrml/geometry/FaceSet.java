@@ -1,4 +1,4 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.geometry;
 
 /**
  * Polygons in VRML's IndexedFaceSet form, with coordinates already in the output frame (site-local
@@ -17,7 +17,7 @@ package org.indoorar.scene.vrml;
  * @param convex      true when every polygon is convex (a fan is enough)
  * @param creaseAngle radians: generated normals are smoothed between faces meeting at a smaller angle
  */
-record FaceSet(double[] coords, int[] coordIndex, double[] normals, Binding normalBind, double[] colors,
+public record FaceSet(double[] coords, int[] coordIndex, double[] normals, Binding normalBind, double[] colors,
                Binding colorBind, double[] texcoords, Binding texBind, boolean ccw, boolean convex,
                double creaseAngle) {
 
@@ -29,8 +29,10 @@ record FaceSet(double[] coords, int[] coordIndex, double[] normals, Binding norm
      *                  per face otherwise), or null to use coordIndex (per vertex) or the face
      *                  number (per face)
      */
-    record Binding(boolean perVertex, int[] index) {
-        static final Binding BY_COORD = new Binding(true, null);
-        static final Binding BY_FACE = new Binding(false, null);
+    public record Binding(boolean perVertex, int[] index) {
+        /** One value per corner, found through coordIndex. */
+        public static final Binding BY_COORD = new Binding(true, null);
+        /** One value per face, in face order. */
+        public static final Binding BY_FACE = new Binding(false, null);
     }
 }

@@ -1,4 +1,4 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.parse;
 
 /**
  * The VRML97 field types, and the Java value each is parsed to:

@@ -1,4 +1,4 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.geometry;
 
 import java.util.Arrays;
 

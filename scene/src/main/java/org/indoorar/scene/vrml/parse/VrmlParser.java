@@ -1,22 +1,21 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.parse;
 
 import java.io.IOException;
-import java.nio.ByteBuffer;
-import java.nio.charset.CodingErrorAction;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
+import java.util.Collections;
 import java.util.Deque;
 import java.util.HashMap;
-import java.util.IdentityHashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
-import org.indoorar.scene.vrml.Lexer.Kind;
+import org.indoorar.scene.vrml.SourcePos;
+import org.indoorar.scene.vrml.VrmlException;
+import org.indoorar.scene.vrml.VrmlWarning;
+import org.indoorar.scene.vrml.parse.Lexer.Kind;
 
 /**
  * A VRML97 (ISO/IEC 14772-1, UTF-8 classic encoding) parser: header check, comments, every field
@@ -34,15 +33,6 @@ public final class VrmlParser {
     private static final Pattern HEADER = Pattern.compile("#VRML[ \\t]+V2\\.0[ \\t]+utf8(?:[ \\t].*)?");
     private static final Pattern X3D_HEADER = Pattern.compile("#(?:X3D|VRML)[ \\t]+V?(\\d+\\.\\d+).*");
 
-    /** A field value written {@code IS name} inside a PROTO body. */
-    private record IsRef(String name, SourcePos pos) {
-    }
-
-    /** A PROTO or EXTERNPROTO declaration. */
-    private record Proto(NodeType iface, Map<String, Object> defaults, List<VrmlNode> body, boolean external,
-                         List<String> urls, SourcePos pos) {
-    }
-
     /** One name scope: a file or a PROTO body. */
     private static final class Scope {
         final Map<String, Proto> protos = new HashMap<>();
@@ -55,6 +45,7 @@ public final class VrmlParser {
     }
 
     private final Lexer lex;
+    private final FieldValues values;
     private final Path file;
     private final Deque<Scope> scopes = new ArrayDeque<>();
     private final List<VrmlWarning> warnings = new ArrayList<>();
@@ -64,33 +55,12 @@ public final class VrmlParser {
     private VrmlParser(String text, Path file, int offset, int line) {
         this.lex = new Lexer(text, file, offset, line);
         this.file = file;
+        this.values = new FieldValues(lex, this);
     }
 
     /** Reads and parses a file. */
     public static VrmlScene parse(Path file) throws IOException, VrmlException {
-        byte[] bytes = Files.readAllBytes(file);
-        java.nio.charset.CharsetDecoder dec = StandardCharsets.UTF_8.newDecoder()
-                .onMalformedInput(CodingErrorAction.REPORT).onUnmappableCharacter(CodingErrorAction.REPORT);
-        ByteBuffer in = ByteBuffer.wrap(bytes);
-        java.nio.CharBuffer out = java.nio.CharBuffer.allocate(bytes.length + 1);
-        java.nio.charset.CoderResult r = dec.decode(in, out, true);
-        if (r.isError()) {
-            String before = new String(bytes, 0, in.position(), StandardCharsets.UTF_8);
-            int line = 1;
-            int lineStart = 0;
-            for (int i = 0; i < before.length(); i++) {
-                if (before.charAt(i) == '\n') {
-                    line++;
-                    lineStart = i + 1;
-                }
-            }
-            throw new VrmlException(file, line, before.length() - lineStart + 1, String.format(
-                    "not valid UTF-8 text (byte 0x%02x); VRML97 files are UTF-8", bytes[in.position()] & 0xff));
-        }
-        dec.flush(out);
-        out.flip();
-        String text = out.toString();
-        return parse(text, file);
+        return parse(SourceText.read(file), file);
     }
 
     /** Parses VRML text; {@code file} is used in messages and may be null. */
@@ -131,7 +101,7 @@ public final class VrmlParser {
             warnings.add(new VrmlWarning(routes.get(0).pos(), routes.size()
                     + " ROUTE statement(s) kept but not executed (animation and interaction are not converted)"));
         }
-        return new VrmlScene(file, List.copyOf(roots), java.util.Collections.unmodifiableMap(scope.defs),
+        return new VrmlScene(file, List.copyOf(roots), Collections.unmodifiableMap(scope.defs),
                 List.copyOf(routes), List.copyOf(warnings));
     }
 
@@ -160,7 +130,7 @@ public final class VrmlParser {
     }
 
     /** {@code [DEF name] Type { body } | USE name}. */
-    private VrmlNode nodeStatement() throws VrmlException {
+    VrmlNode nodeStatement() throws VrmlException {
         if (lex.peekWord("USE")) {
             lex.word("USE");
             SourcePos at = lex.tokenPos();
@@ -273,7 +243,7 @@ public final class VrmlParser {
                 n.set(fname, isTarget(fpos, fname));
                 continue;
             }
-            n.set(fname, value(ft, typeName + "." + fname));
+            n.set(fname, values.value(ft, typeName + "." + fname));
         }
         lex.expect(Kind.RBRACE, "'}'");
         if (script) {
@@ -283,7 +253,7 @@ public final class VrmlParser {
                     : url) + "): scripted behaviour is not converted"));
         }
         if (proto != null) {
-            return instantiate(proto, n, at);
+            return ProtoExpansion.instantiate(proto, n, at);
         }
         return n;
     }
@@ -330,7 +300,7 @@ public final class VrmlParser {
                 lex.word("IS");
                 n.set(name, isTarget(npos, name));
             } else {
-                n.set(name, value(ft, "Script field " + name));
+                n.set(name, values.value(ft, "Script field " + name));
             }
         } else if (lex.peekWord("IS")) {
             lex.word("IS");
@@ -338,7 +308,7 @@ public final class VrmlParser {
         }
     }
 
-    private void route() throws VrmlException {
+    void route() throws VrmlException {
         SourcePos at = lex.tokenPos();
         lex.word("ROUTE");
         String from = lex.word("NodeName.eventOut after ROUTE");
@@ -426,7 +396,7 @@ public final class VrmlParser {
         } else {
             fields.put(name, ft);
             if (withValues) {
-                defaults.put(name, value(ft, owner + "." + name));
+                defaults.put(name, values.value(ft, owner + "." + name));
             }
         }
     }
@@ -446,217 +416,10 @@ public final class VrmlParser {
         }
         lex.expect(Kind.RBRACKET, "']'");
         @SuppressWarnings("unchecked")
-        List<String> urls = (List<String>) value(FieldType.MFString, "EXTERNPROTO " + name + " url");
+        List<String> urls = (List<String>) values.value(FieldType.MFString, "EXTERNPROTO " + name + " url");
         scopes.peek().protos.put(name, new Proto(new NodeType(name, fields, events), Map.of(), List.of(), true,
                 urls, at));
         warnings.add(new VrmlWarning(at, "EXTERNPROTO " + name + " is not loaded (" + (urls.isEmpty() ? "no url"
                 : urls.get(0)) + "): its instances are converted as empty groups"));
-    }
-
-    /** Expands a PROTO instance: a copy of the first body node with the IS fields substituted. */
-    private VrmlNode instantiate(Proto proto, VrmlNode instance, SourcePos at) {
-        if (proto.external()) {
-            VrmlNode g = new VrmlNode(NodeTypes.builtIn("Group"), at);
-            return g;
-        }
-        Map<String, Object> actual = new HashMap<>(proto.defaults());
-        actual.putAll(instance.fields());
-        return copy(proto.body().get(0), actual, new IdentityHashMap<>());
-    }
-
-    private VrmlNode copy(VrmlNode n, Map<String, Object> actual, IdentityHashMap<VrmlNode, VrmlNode> done) {
-        VrmlNode c = done.get(n);
-        if (c != null) {
-            return c;
-        }
-        c = new VrmlNode(n.type(), n.pos());
-        done.put(n, c);
-        for (Map.Entry<String, Object> e : n.fields().entrySet()) {
-            c.set(e.getKey(), copyValue(e.getValue(), actual, done));
-        }
-        return c;
-    }
-
-    private Object copyValue(Object v, Map<String, Object> actual, IdentityHashMap<VrmlNode, VrmlNode> done) {
-        if (v instanceof IsRef ref) {
-            // Values from outside the PROTO (including nodes) are shared, not copied.
-            return actual.get(ref.name());
-        }
-        if (v instanceof VrmlNode n) {
-            return copy(n, actual, done);
-        }
-        if (v instanceof List<?> l && !l.isEmpty() && l.get(0) instanceof VrmlNode) {
-            List<VrmlNode> out = new ArrayList<>(l.size());
-            for (Object o : l) {
-                out.add(copy((VrmlNode) o, actual, done));
-            }
-            return List.copyOf(out);
-        }
-        return v;
-    }
-
-    // ---- field values ----
-
-    private Object value(FieldType t, String what) throws VrmlException {
-        switch (t) {
-            case SFBool:
-                return bool(what);
-            case SFInt32:
-                return lex.integer(what);
-            case SFFloat:
-            case SFTime:
-                return lex.number(what);
-            case SFString:
-                return lex.string(what);
-            case SFVec2f:
-            case SFVec3f:
-            case SFColor:
-            case SFRotation: {
-                double[] v = new double[t.components()];
-                for (int i = 0; i < v.length; i++) {
-                    v[i] = lex.number(what + " (" + v.length + " numbers)");
-                }
-                return v;
-            }
-            case SFImage:
-                return image(what);
-            case SFNode:
-                if (lex.peekWord("NULL")) {
-                    lex.word("NULL");
-                    return null;
-                }
-                return sfNode(what);
-            case MFNode:
-                return mfNode(what);
-            case MFString: {
-                List<String> out = new ArrayList<>();
-                if (lex.peekIs(Kind.LBRACKET)) {
-                    lex.expect(Kind.LBRACKET, "'['");
-                    while (!lex.peekIs(Kind.RBRACKET)) {
-                        out.add(lex.string(what));
-                    }
-                    lex.expect(Kind.RBRACKET, "']'");
-                } else {
-                    out.add(lex.string(what));
-                }
-                return List.copyOf(out);
-            }
-            case MFInt32: {
-                if (!lex.peekIs(Kind.LBRACKET)) {
-                    return new int[] {lex.integer(what)};
-                }
-                lex.expect(Kind.LBRACKET, "'['");
-                int[] a = new int[16];
-                int n = 0;
-                while (!lex.peekIs(Kind.RBRACKET)) {
-                    if (n == a.length) {
-                        a = java.util.Arrays.copyOf(a, a.length * 2);
-                    }
-                    a[n++] = lex.integer(what);
-                }
-                lex.expect(Kind.RBRACKET, "']'");
-                return java.util.Arrays.copyOf(a, n);
-            }
-            default: { // MFFloat, MFTime, MFVec2f, MFVec3f, MFColor, MFRotation
-                int k = t.components();
-                if (!lex.peekIs(Kind.LBRACKET)) {
-                    double[] v = new double[k];
-                    for (int i = 0; i < k; i++) {
-                        v[i] = lex.number(what);
-                    }
-                    return v;
-                }
-                SourcePos open = lex.tokenPos();
-                lex.expect(Kind.LBRACKET, "'['");
-                double[] a = new double[48];
-                int n = 0;
-                while (!lex.peekIs(Kind.RBRACKET)) {
-                    if (n == a.length) {
-                        a = java.util.Arrays.copyOf(a, a.length * 2);
-                    }
-                    a[n++] = lex.number(what);
-                }
-                if (n % k != 0) {
-                    throw lex.errorHere(what + ": " + n + " numbers in the list opened at line " + open.line()
-                            + ", column " + open.column() + ", not a multiple of " + k);
-                }
-                lex.expect(Kind.RBRACKET, "']'");
-                return java.util.Arrays.copyOf(a, n);
-            }
-        }
-    }
-
-    private Boolean bool(String what) throws VrmlException {
-        if (lex.peekWord("TRUE")) {
-            lex.word("TRUE");
-            return Boolean.TRUE;
-        }
-        if (lex.peekWord("FALSE")) {
-            lex.word("FALSE");
-            return Boolean.FALSE;
-        }
-        throw lex.errorHere("expected TRUE or FALSE for " + what + " but found " + lex.tokenText());
-    }
-
-    private int[] image(String what) throws VrmlException {
-        int w = lex.integer(what + " width");
-        int h = lex.integer(what + " height");
-        int c = lex.integer(what + " components");
-        if (w < 0 || h < 0 || c < 0 || c > 4 || (long) w * h > 16_000_000) {
-            throw lex.errorHere(what + ": bad image size " + w + " x " + h + " x " + c);
-        }
-        int[] out = new int[3 + w * h];
-        out[0] = w;
-        out[1] = h;
-        out[2] = c;
-        for (int i = 0; i < w * h; i++) {
-            out[3 + i] = lex.integer(what + " pixel " + i);
-        }
-        return out;
-    }
-
-    private VrmlNode sfNode(String what) throws VrmlException {
-        if (lex.peek() != Kind.WORD) {
-            throw lex.errorHere("expected " + what + " (a node, USE or NULL) but found " + lex.tokenText());
-        }
-        if (lex.peekWord("PROTO") || lex.peekWord("EXTERNPROTO") || lex.peekWord("ROUTE")) {
-            throw lex.errorHere("expected " + what + " (a node) but found " + lex.tokenText());
-        }
-        return nodeStatement();
-    }
-
-    private List<VrmlNode> mfNode(String what) throws VrmlException {
-        List<VrmlNode> out = new ArrayList<>();
-        if (lex.peekIs(Kind.LBRACKET)) {
-            SourcePos open = lex.tokenPos();
-            lex.expect(Kind.LBRACKET, "'['");
-            while (!lex.peekIs(Kind.RBRACKET)) {
-                if (lex.peek() == Kind.EOF) {
-                    throw lex.errorHere("end of file in " + what + " (list opened at line " + open.line()
-                            + ", column " + open.column() + "): missing ']'");
-                }
-                if (lex.peekWord("NULL")) {
-                    lex.word("NULL");
-                    continue;
-                }
-                if (lex.peekWord("ROUTE")) {
-                    route();
-                    continue;
-                }
-                VrmlNode n = sfNode(what);
-                if (n != null) {
-                    out.add(n);
-                }
-            }
-            lex.expect(Kind.RBRACKET, "']'");
-        } else if (lex.peekWord("NULL")) {
-            lex.word("NULL");
-        } else {
-            VrmlNode n = sfNode(what);
-            if (n != null) {
-                out.add(n);
-            }
-        }
-        return List.copyOf(out);
     }
 }

@@ -1,4 +1,4 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.geometry;
 
 /**
  * Triangulates one planar polygon (possibly non-convex, no holes) by ear clipping in the plane

@@ -1,9 +1,10 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.parse;
 
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.indoorar.scene.vrml.SourcePos;
 
 /**
  * One node of a parsed VRML scene: its type, the fields given in the file (values as listed in

@@ -1,15 +1,16 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.geometry;
 
+import org.indoorar.scene.vrml.parse.VrmlNode;
 import org.joml.Quaterniond;
 import org.joml.Vector3d;
 
 /** ElevationGrid and Extrusion as {@link FaceSet}s in the node's local frame (VRML97 6.17, 6.18). */
-final class Grids {
+public final class Grids {
 
     private Grids() {
     }
 
-    static FaceSet elevationGrid(VrmlNode g) {
+    public static FaceSet elevationGrid(VrmlNode g) {
         int nx = g.int32("xDimension", 0);
         int nz = g.int32("zDimension", 0);
         double dx = g.number("xSpacing", 1);
@@ -56,7 +57,7 @@ final class Grids {
                 g.number("creaseAngle", 0));
     }
 
-    static FaceSet extrusion(VrmlNode g) {
+    public static FaceSet extrusion(VrmlNode g) {
         double[] cs = g.has("crossSection") ? g.doubles("crossSection") : new double[] {1, 1, 1, -1, -1, -1, -1, 1, 1, 1};
         double[] sp = g.has("spine") ? g.doubles("spine") : new double[] {0, 0, 0, 0, 1, 0};
         double[] sc = g.has("scale") ? g.doubles("scale") : new double[] {1, 1};
@@ -131,7 +132,7 @@ final class Grids {
             z = new Vector3d(x).cross(y).normalize();
             int si = Math.min(i, sc.length / 2 - 1);
             int oi = Math.min(i, or.length / 4 - 1);
-            Quaterniond q = VrmlToGltf.axisAngle(new double[] {or[oi * 4], or[oi * 4 + 1], or[oi * 4 + 2], or[oi * 4 + 3]});
+            Quaterniond q = Transforms.axisAngle(new double[] {or[oi * 4], or[oi * 4 + 1], or[oi * 4 + 2], or[oi * 4 + 3]});
             Vector3d here = spine(sp, i);
             for (int j = 0; j < nc; j++) {
                 Vector3d p = q.transform(new Vector3d(cs[j * 2] * sc[si * 2], 0, cs[j * 2 + 1] * sc[si * 2 + 1]));

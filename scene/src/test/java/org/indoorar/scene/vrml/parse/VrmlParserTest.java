@@ -1,10 +1,12 @@
-package org.indoorar.scene.vrml;
+package org.indoorar.scene.vrml.parse;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.nio.file.Path;
 import java.util.List;
+import org.indoorar.scene.vrml.VrmlException;
+import org.indoorar.scene.vrml.VrmlWarning;
 import org.junit.jupiter.api.Test;
 
 class VrmlParserTest {

@@ -1,0 +1,58 @@
+package org.indoorar.scene.vrml;
+
+import org.indoorar.gltf.GltfBuilder;
+import org.indoorar.gltf.Light;
+import org.indoorar.scene.vrml.WalkedScene.LightUse;
+import org.indoorar.scene.vrml.parse.VrmlNode;
+import org.joml.Matrix4d;
+import org.joml.Quaterniond;
+import org.joml.Vector3d;
+
+/**
+ * VRML's DirectionalLight, PointLight and SpotLight as KHR_lights_punctual lights, each on its
+ * own node placed (and, but for a point light, turned) by the use's transform. A light that is
+ * off is left out.
+ */
+final class Lights {
+
+    private Lights() {
+    }
+
+    static void write(LightUse use, GltfBuilder gltf, double[] origin, Warnings warnings) {
+        VrmlNode n = use.light();
+        if (!n.bool("on", true)) {
+            warnings.add(n.pos(), n.typeName() + " is off: not converted");
+            return;
+        }
+        double[] c = n.vec("color", 1, 1, 1);
+        float intensity = (float) n.number("intensity", 1);
+        Light.Type type = switch (n.typeName()) {
+            case "DirectionalLight" -> Light.Type.DIRECTIONAL;
+            case "PointLight" -> Light.Type.POINT;
+            default -> Light.Type.SPOT;
+        };
+        float range = type == Light.Type.DIRECTIONAL ? 0 : (float) n.number("radius", 100);
+        float outer = (float) Math.min(Math.PI / 2, n.number("cutOffAngle", 0.785398));
+        float inner = (float) Math.min(outer * 0.999, n.number("beamWidth", 1.570796));
+        int l = gltf.addLight(new Light(n.defName(), type, new float[] {(float) c[0], (float) c[1], (float) c[2]},
+                intensity, range, inner, outer));
+        TreeNode t = new TreeNode(n.defName());
+        t.light = l;
+        Matrix4d m = use.m();
+        if (type != Light.Type.POINT) {
+            double[] d = n.vec("direction", 0, 0, -1);
+            Vector3d dir = m.transformDirection(new Vector3d(d[0], d[1], d[2]));
+            if (dir.lengthSquared() > 0) {
+                dir.normalize();
+                Quaterniond q = new Quaterniond().rotationTo(0, 0, -1, dir.x, dir.y, dir.z);
+                t.rotation = new double[] {q.x, q.y, q.z, q.w};
+            }
+        }
+        if (type != Light.Type.DIRECTIONAL) {
+            double[] p = n.vec("location", 0, 0, 0);
+            Vector3d v = m.transformPosition(new Vector3d(p[0], p[1], p[2]));
+            t.translation = new double[] {v.x - origin[0], v.y - origin[1], v.z - origin[2]};
+        }
+        use.parent().children.add(t);
+    }
+}
