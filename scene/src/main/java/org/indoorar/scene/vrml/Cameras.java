@@ -2,6 +2,7 @@ package org.indoorar.scene.vrml;
 
 import java.util.LinkedHashMap;
 import java.util.Map;
+import org.indoorar.common.geom.SiteFrame;
 import org.indoorar.gltf.Camera;
 import org.indoorar.gltf.GltfBuilder;
 import org.indoorar.scene.vrml.WalkedScene.ViewpointUse;
@@ -22,7 +23,7 @@ final class Cameras {
     private Cameras() {
     }
 
-    static void write(ViewpointUse use, VrmlNode navigationInfo, GltfBuilder gltf, double[] origin,
+    static void write(ViewpointUse use, VrmlNode navigationInfo, GltfBuilder gltf, SiteFrame site,
                       Warnings warnings) {
         VrmlNode n = use.viewpoint();
         Matrix4d m = use.m();
@@ -60,7 +61,7 @@ final class Cameras {
         }
         TreeNode t = use.node();
         t.camera = gltf.addCamera(new Camera(t.name, (float) fov, (float) znear, (float) zfar, 0));
-        t.translation = new double[] {pos.x - origin[0], pos.y - origin[1], pos.z - origin[2]};
+        t.translation = ModelFrame.toGltf(site, pos);
         if (q.x != 0 || q.y != 0 || q.z != 0) {
             t.rotation = new double[] {q.x, q.y, q.z, q.w};
         }

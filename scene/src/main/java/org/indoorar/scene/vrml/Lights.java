@@ -1,5 +1,6 @@
 package org.indoorar.scene.vrml;
 
+import org.indoorar.common.geom.SiteFrame;
 import org.indoorar.gltf.GltfBuilder;
 import org.indoorar.gltf.Light;
 import org.indoorar.scene.vrml.WalkedScene.LightUse;
@@ -18,7 +19,7 @@ final class Lights {
     private Lights() {
     }
 
-    static void write(LightUse use, GltfBuilder gltf, double[] origin, Warnings warnings) {
+    static void write(LightUse use, GltfBuilder gltf, SiteFrame site, Warnings warnings) {
         VrmlNode n = use.light();
         if (!n.bool("on", true)) {
             warnings.add(n.pos(), n.typeName() + " is off: not converted");
@@ -51,7 +52,7 @@ final class Lights {
         if (type != Light.Type.DIRECTIONAL) {
             double[] p = n.vec("location", 0, 0, 0);
             Vector3d v = m.transformPosition(new Vector3d(p[0], p[1], p[2]));
-            t.translation = new double[] {v.x - origin[0], v.y - origin[1], v.z - origin[2]};
+            t.translation = ModelFrame.toGltf(site, v);
         }
         use.parent().children.add(t);
     }

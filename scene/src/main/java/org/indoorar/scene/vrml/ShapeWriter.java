@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import org.indoorar.common.geom.SiteFrame;
 import org.indoorar.gltf.GltfBuilder;
 import org.indoorar.gltf.Mesh;
 import org.indoorar.gltf.Primitive;
@@ -50,23 +51,31 @@ final class ShapeWriter {
     }
 
     /**
-     * Where a primitive's positions go: each point p becomes {@code m p - sub}. With {@code rebase},
-     * {@code sub} is chosen from the geometry itself when its coordinates are first transformed.
+     * Where a primitive's positions go. Baked geometry: each point p is the model point {@code m p}
+     * in the site frame ({@code site} set). Shared geometry, in its own frame: {@code m p - anchor},
+     * the anchor chosen from the geometry itself when its coordinates are first transformed.
      */
     private static final class Frame {
         final Matrix4d m;
-        double[] sub;
-        final boolean rebase;
+        final SiteFrame site;
+        double[] anchor;
 
-        Frame(Matrix4d m, double[] sub, boolean rebase) {
+        private Frame(Matrix4d m, SiteFrame site) {
             this.m = m;
-            this.sub = sub;
-            this.rebase = rebase;
+            this.site = site;
+        }
+
+        static Frame baked(Matrix4d m, SiteFrame site) {
+            return new Frame(m, site);
+        }
+
+        static Frame meshOwn(Matrix4d m) {
+            return new Frame(m, null);
         }
     }
 
     private final GltfBuilder gltf;
-    private final double[] origin;
+    private final SiteFrame site;
     private final Warnings warnings;
     private final Materials materials;
     private final Textures textures;
@@ -77,9 +86,9 @@ final class ShapeWriter {
     long points;
     int texts;
 
-    ShapeWriter(GltfBuilder gltf, double[] origin, Warnings warnings) {
+    ShapeWriter(GltfBuilder gltf, SiteFrame site, Warnings warnings) {
         this.gltf = gltf;
-        this.origin = origin;
+        this.site = site;
         this.warnings = warnings;
         this.materials = new Materials(gltf);
         this.textures = new Textures(warnings);
@@ -120,7 +129,7 @@ final class ShapeWriter {
         VrmlNode app = shape.node("appearance");
         String name = shape.defName() != null ? shape.defName() : geom.defName();
         if (geom.typeName().equals("Text")) {
-            if (TextLabels.write(su, geom, app, name, origin, warnings)) {
+            if (TextLabels.write(su, geom, app, name, site, warnings)) {
                 texts++;
             }
             return;
@@ -130,7 +139,7 @@ final class ShapeWriter {
             sharedUse(su, key, name);
             return;
         }
-        Primitive prim = primitive(geom, app, new Frame(su.m(), origin, false));
+        Primitive prim = primitive(geom, app, Frame.baked(su.m(), site));
         if (prim == null) {
             return;
         }
@@ -152,9 +161,9 @@ final class ShapeWriter {
                 return; // the geometry draws nothing
             }
             Matrix4d f = key.mirrored() ? new Matrix4d().scaling(-1, 1, 1) : new Matrix4d();
-            Frame frame = new Frame(f, null, true);
+            Frame frame = Frame.meshOwn(f);
             Primitive prim = primitive(key.geometry(), key.appearance(), frame);
-            sm = prim == null ? null : new SharedMesh(gltf.addMesh(Mesh.of(name, prim)), prim, frame.sub);
+            sm = prim == null ? null : new SharedMesh(gltf.addMesh(Mesh.of(name, prim)), prim, frame.anchor);
             sharedMeshes.put(key, sm);
             if (sm == null) {
                 return;
@@ -171,7 +180,7 @@ final class ShapeWriter {
         Vector3d t = m.transformPosition(new Vector3d(a[0], a[1], a[2]));
         TreeNode node = new TreeNode(name);
         node.mesh = sm.mesh();
-        node.translation = new double[] {t.x - origin[0], t.y - origin[1], t.z - origin[2]};
+        node.translation = ModelFrame.toGltf(site, t);
         node.rotationAndScale(rs);
         su.parent().children.add(node);
     }
@@ -212,23 +221,30 @@ final class ShapeWriter {
     }
 
     /**
-     * Coordinates of a geometry node transformed by the frame's matrix, minus its offset (the
-     * origin; or, for a rebased frame, the floor of the coordinates' minimum corner when they lie
-     * beyond {@link ConvertOptions#AUTO_ORIGIN_LIMIT}, else zero).
+     * Coordinates of a geometry node transformed by the frame's matrix, then either put in the
+     * site frame (baked), or made relative to the mesh's anchor: the floor of the coordinates'
+     * minimum corner when they lie beyond {@link ConvertOptions#AUTO_ORIGIN_LIMIT}, else zero.
      */
     private static double[] transformed(double[] local, Frame frame) {
         double[] out = new double[local.length];
         Vector3d v = new Vector3d();
         for (int i = 0; i + 2 < local.length; i += 3) {
             frame.m.transformPosition(v.set(local[i], local[i + 1], local[i + 2]));
-            out[i] = v.x;
-            out[i + 1] = v.y;
-            out[i + 2] = v.z;
+            if (frame.site != null) {
+                ModelFrame.toGltf(frame.site, v.x, v.y, v.z, out, i);
+            } else {
+                out[i] = v.x;
+                out[i + 1] = v.y;
+                out[i + 2] = v.z;
+            }
         }
-        if (frame.sub == null) {
-            frame.sub = frame.rebase ? anchor(out) : new double[3];
+        if (frame.site != null) {
+            return out;
         }
-        double[] o = frame.sub;
+        if (frame.anchor == null) {
+            frame.anchor = anchor(out);
+        }
+        double[] o = frame.anchor;
         for (int i = 0; i + 2 < out.length; i += 3) {
             out[i] -= o[0];
             out[i + 1] -= o[1];

@@ -3,6 +3,7 @@ package org.indoorar.scene.vrml;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.indoorar.common.geom.SiteFrame;
 import org.indoorar.scene.vrml.WalkedScene.ShapeUse;
 import org.indoorar.scene.vrml.geometry.Transforms;
 import org.indoorar.scene.vrml.parse.VrmlNode;
@@ -21,7 +22,7 @@ final class TextLabels {
     }
 
     /** Hangs the text's node under the use's parent; false when there is nothing to keep. */
-    static boolean write(ShapeUse use, VrmlNode geom, VrmlNode app, String name, double[] origin,
+    static boolean write(ShapeUse use, VrmlNode geom, VrmlNode app, String name, SiteFrame site,
                          Warnings warnings) {
         List<String> lines = geom.strings("string");
         if (lines.isEmpty() || lines.stream().allMatch(String::isEmpty)) {
@@ -59,7 +60,7 @@ final class TextLabels {
         }
         Vector3d p = use.m().getTranslation(new Vector3d());
         TreeNode node = new TreeNode(name);
-        node.translation = new double[] {p.x - origin[0], p.y - origin[1], p.z - origin[2]};
+        node.translation = ModelFrame.toGltf(site, p);
         node.rotationAndScale(rs);
         node.extras = Map.of(VrmlToGltf.TEXT_EXTRA, t);
         use.parent().children.add(node);

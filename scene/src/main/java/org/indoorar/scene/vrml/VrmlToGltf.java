@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import org.indoorar.common.geom.SiteFrame;
 import org.indoorar.gltf.GltfBuilder;
 import org.indoorar.gltf.Origin;
 import org.indoorar.scene.vrml.WalkedScene.LightUse;
@@ -43,9 +44,10 @@ import org.indoorar.scene.vrml.parse.VrmlScene;
  * {@link #DEFAULT_ZNEAR}. The node keeps {@code extras."indoorar:viewpoint"} (description,
  * fieldOfView, jump).
  *
- * <p>Frames: the VRML model frame is y-up like glTF; the glTF point (x, y, z) is the model point
- * (x + ox, y + oy, z + oz) for the origin o. The origin is written as {@link Origin} with
- * E = ox, N = -oz, H = oy (the site-frame convention: model x east, y up, z south).
+ * <p>Frames: the VRML model frame is y-up like glTF, x east and z south, so the model point
+ * (x, y, z) is the world point (E, N, H) = (x, -z, y); the origin o (a model point) is the site
+ * frame's origin (E0, N0, H0) = (ox, -oz, oy), written as {@link Origin}, and a glTF point is the
+ * model point in that site frame ({@link ModelFrame}, {@link org.indoorar.common.geom.SiteFrame}).
  *
  * <p>Materials map to metallic-roughness PBR: diffuseColor to base colour, transparency to alpha
  * (BLEND), emissiveColor to emissive, shininess to roughness = 1 - shininess, solid FALSE to
@@ -102,17 +104,17 @@ public final class VrmlToGltf {
         warnings.addAll(scene.warnings());
         // pass 1: the tree of named groups and every use of a Shape, a light and a Viewpoint
         WalkedScene walked = SceneWalker.walk(scene, options, warnings);
-        double[] origin = OriginChoice.choose(options, walked.shapes());
+        SiteFrame site = ModelFrame.siteFrameAt(OriginChoice.choose(options, walked.shapes()));
         GltfBuilder gltf = new GltfBuilder().generator("IndoorAR VRML97 converter")
-                .origin(new Origin(origin[0], -origin[2], origin[1], options.crs()));
+                .origin(Origin.of(site, options.crs()));
         // pass 2: meshes, lights and cameras on that tree
-        ShapeWriter shapes = new ShapeWriter(gltf, origin, warnings);
+        ShapeWriter shapes = new ShapeWriter(gltf, site, warnings);
         shapes.writeAll(walked.shapes());
         for (LightUse l : walked.lights()) {
-            Lights.write(l, gltf, origin, warnings);
+            Lights.write(l, gltf, site, warnings);
         }
         for (ViewpointUse v : walked.viewpoints()) {
-            Cameras.write(v, walked.navigationInfo(), gltf, origin, warnings);
+            Cameras.write(v, walked.navigationInfo(), gltf, site, warnings);
         }
         List<Integer> roots = new ArrayList<>();
         List<String> named = new ArrayList<>();
@@ -121,7 +123,7 @@ public final class VrmlToGltf {
         }
         gltf.addScene(scene.file() == null ? "scene" : scene.file().getFileName().toString(), roots);
         report = new ConversionReport(shapes.triangles, shapes.segments, shapes.points, walked.shapes().size(),
-                List.copyOf(named), origin.clone(), warnings.list(), shapes.texts);
+                List.copyOf(named), ModelFrame.modelOrigin(site), warnings.list(), shapes.texts);
         return gltf;
     }
 }
