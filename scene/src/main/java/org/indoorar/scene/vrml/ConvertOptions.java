@@ -1,5 +1,9 @@
 package org.indoorar.scene.vrml;
 
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Objects;
+
 /**
  * Options of {@link VrmlToGltf}.
  *
@@ -9,8 +13,12 @@ package org.indoorar.scene.vrml;
  *                      the floor of its bounding box's minimum corner
  * @param crs           the world CRS written beside the origin (e.g. {@code EPSG:32188}), or null
  * @param followInlines true to read Inline files (relative to the file that names them)
+ * @param allowedRoots  folders, besides the scene's own, whose files Inline and ImageTexture URLs may
+ *                      name (see {@link LocalFiles}); empty: the scene's folder only
+ * @param limits        how much the conversion may read, expand and write
  */
-public record ConvertOptions(double[] origin, String crs, boolean followInlines) {
+public record ConvertOptions(double[] origin, String crs, boolean followInlines, List<Path> allowedRoots,
+                             VrmlLimits limits) {
 
     /** Beyond this distance (metres) from the model origin, floats lose millimetres: an origin is chosen. */
     public static final double AUTO_ORIGIN_LIMIT = 20_000;
@@ -22,11 +30,28 @@ public record ConvertOptions(double[] origin, String crs, boolean followInlines)
             }
             origin = origin.clone();
         }
+        allowedRoots = List.copyOf(allowedRoots);
+        Objects.requireNonNull(limits, "limits");
     }
 
-    /** Automatic origin, no CRS, Inlines followed. */
+    /** The scene's folder only, the default limits. */
+    public ConvertOptions(double[] origin, String crs, boolean followInlines) {
+        this(origin, crs, followInlines, List.of(), VrmlLimits.DEFAULT);
+    }
+
+    /** Automatic origin, no CRS, Inlines followed, the scene's folder only, the default limits. */
     public static ConvertOptions defaults() {
         return new ConvertOptions(null, null, true);
+    }
+
+    /** A copy that may also read files under {@code roots}. */
+    public ConvertOptions withAllowedRoots(List<Path> roots) {
+        return new ConvertOptions(origin, crs, followInlines, roots, limits);
+    }
+
+    /** A copy with other limits. */
+    public ConvertOptions withLimits(VrmlLimits value) {
+        return new ConvertOptions(origin, crs, followInlines, allowedRoots, value);
     }
 
     @Override

@@ -13,7 +13,8 @@ import org.indoorar.scene.vrml.parse.VrmlNode;
  * diffuseColor to base colour, transparency to alpha (BLEND), emissiveColor to the emissive
  * factor, shininess to roughness = 1 - shininess, solid FALSE to doubleSided. Vertex colours and
  * textures replace the diffuse colour; lines and points take their emissive colour as base colour
- * (VRML lights them by it alone). No Material is VRML's unlit white.
+ * (VRML lights them by it alone). No Material is VRML's unlit white. Colours are written as they
+ * are, but for components outside 0..1 (glTF allows no others), which are clamped with a warning.
  */
 final class Materials {
 
@@ -21,10 +22,12 @@ final class Materials {
     }
 
     private final GltfBuilder gltf;
+    private final Warnings warnings;
     private final Map<Key, Integer> materials = new HashMap<>();
 
-    Materials(GltfBuilder gltf) {
+    Materials(GltfBuilder gltf, Warnings warnings) {
         this.gltf = gltf;
+        this.warnings = warnings;
     }
 
     /** The alpha of an appearance: 1 - transparency (1 without a Material). */
@@ -47,8 +50,8 @@ final class Materials {
         if (mat == null) {
             base = new float[] {1, 1, 1, 1}; // VRML: no Material means unlit white
         } else {
-            double[] d = mat.vec("diffuseColor", 0.8, 0.8, 0.8);
-            double[] e = mat.vec("emissiveColor", 0, 0, 0);
+            double[] d = colour(mat, "diffuseColor", 0.8);
+            double[] e = colour(mat, "emissiveColor", 0);
             boolean hasEmissive = e[0] > 0 || e[1] > 0 || e[2] > 0;
             if (unlitLines && hasEmissive) {
                 d = e; // lines and points are lit by their emissive colour only
@@ -74,6 +77,20 @@ final class Materials {
         idx = gltf.addMaterial(m);
         materials.put(key, idx);
         return idx;
+    }
+
+    /** An SFColor field of a Material, or the grey {@code dflt}, clamped to 0..1. */
+    private double[] colour(VrmlNode mat, String field, double dflt) {
+        double[] c = mat.vec(field, dflt, dflt, dflt);
+        double[] out = new double[3];
+        for (int k = 0; k < 3; k++) {
+            out[k] = Math.max(0, Math.min(1, c[k]));
+            if (out[k] != c[k]) {
+                warnings.once("colour-range", mat.pos(), "Material." + field + " " + c[0] + " " + c[1] + " " + c[2]
+                        + ": colour components outside 0..1 are clamped (further ones too, without a warning)");
+            }
+        }
+        return out;
     }
 
     private static boolean texHasAlpha(Texture t) {

@@ -1,7 +1,6 @@
 package org.indoorar.scene.vrml;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
@@ -14,6 +13,7 @@ import org.indoorar.scene.vrml.WalkedScene.LightUse;
 import org.indoorar.scene.vrml.WalkedScene.ShapeUse;
 import org.indoorar.scene.vrml.WalkedScene.ViewpointUse;
 import org.indoorar.scene.vrml.geometry.Transforms;
+import org.indoorar.scene.vrml.parse.NodeBudget;
 import org.indoorar.scene.vrml.parse.VrmlNode;
 import org.indoorar.scene.vrml.parse.VrmlParser;
 import org.indoorar.scene.vrml.parse.VrmlScene;
@@ -22,13 +22,21 @@ import org.joml.Matrix4d;
 /**
  * Pass 1: walks the scene graph from its roots through grouping nodes, Transforms and Inlines,
  * and lists every use of a Shape, a light and a Viewpoint with its whole transform. Named groups
- * become nodes of the glTF tree; unnamed ones merge into their parent. Inline files are read once
- * (relative to the file naming them) and an Inline that includes itself is reported, not expanded.
+ * become nodes of the glTF tree; unnamed ones merge into their parent. Inline files are resolved
+ * by {@link LocalFiles} (relative to the file naming them, never outside the allowed folders),
+ * read and parsed once however often they are used, and an Inline that includes itself is
+ * reported, not expanded. The walk is as deep as the nesting, which {@link VrmlLimits#maxNesting()}
+ * bounds (Inlines included); the node uses it visits, the nodes it parses and the files it inlines
+ * are bounded by the limits too.
  */
 final class SceneWalker {
 
     private final ConvertOptions options;
+    private final VrmlLimits limits;
     private final Warnings warnings;
+    private final LocalFiles files;
+    private final NodeBudget budget;
+    private long uses;
     private final Map<Path, VrmlScene> inlineCache = new HashMap<>();
     private final Deque<Path> inlineStack = new ArrayDeque<>();
     private final List<ShapeUse> shapes = new ArrayList<>();
@@ -36,18 +44,30 @@ final class SceneWalker {
     private final List<ViewpointUse> viewpoints = new ArrayList<>();
     private VrmlNode navigationInfo;
 
-    private SceneWalker(ConvertOptions options, Warnings warnings) {
+    private SceneWalker(ConvertOptions options, Warnings warnings, LocalFiles files, NodeBudget budget) {
         this.options = options;
+        this.limits = options.limits();
         this.warnings = warnings;
+        this.files = files;
+        this.budget = budget;
     }
 
-    /** Walks {@code scene} (and the Inlines it names). */
-    static WalkedScene walk(VrmlScene scene, ConvertOptions options, Warnings warnings)
-            throws IOException, VrmlException {
-        SceneWalker w = new SceneWalker(options, warnings);
+    /**
+     * Walks {@code scene} (and the Inlines it names, resolved by {@code files} and parsed within
+     * {@code budget}, the budget the scene itself was parsed in).
+     */
+    static WalkedScene walk(VrmlScene scene, ConvertOptions options, Warnings warnings, LocalFiles files,
+                            NodeBudget budget) throws IOException, VrmlException {
+        SceneWalker w = new SceneWalker(options, warnings, files, budget);
         TreeNode root = new TreeNode(null);
         if (scene.file() != null) {
-            w.inlineStack.push(scene.file().toAbsolutePath().normalize());
+            Path main = scene.file().toAbsolutePath().normalize();
+            try {
+                main = main.toRealPath();
+            } catch (IOException e) {
+                // parsed from text under a file name that is not there: nothing can inline it
+            }
+            w.inlineStack.push(main);
         }
         for (VrmlNode n : scene.roots()) {
             w.walk(n, new Matrix4d(), root, 0);
@@ -59,9 +79,14 @@ final class SceneWalker {
         if (n == null) {
             return;
         }
-        if (depth > 200) {
-            throw new VrmlException(n.pos().file(), n.pos().line(), n.pos().column(),
-                    "nodes nested more than 200 deep (a USE of a node inside itself?)");
+        if (depth >= limits.maxNesting()) {
+            throw new VrmlException(n.pos().file(), n.pos().line(), n.pos().column(), "nodes nested more than "
+                    + limits.maxNesting() + " deep (Inlines included), the limit");
+        }
+        if (++uses > limits.maxNodes()) {
+            throw new VrmlException(n.pos().file(), n.pos().line(), n.pos().column(), "the scene draws more than "
+                    + VrmlLimits.count(limits.maxNodes()) + " node uses (a USE'd or inlined node counts at each use), "
+                    + "the limit of one conversion");
         }
         switch (n.typeName()) {
             case "Group", "Anchor", "Billboard", "Collision" -> {
@@ -123,28 +148,29 @@ final class SceneWalker {
         if (!options.followInlines()) {
             return;
         }
-        Path base = n.pos().file() == null ? null : n.pos().file().toAbsolutePath().getParent();
         List<String> urls = n.strings("url");
         if (urls.isEmpty()) {
             return; // an empty Inline is legal and draws nothing
         }
         for (String url : urls) {
-            String u = url.trim();
-            if (u.matches("(?i)(https?|ftp|urn):.*")) {
-                warnings.add(n.pos(), "Inline " + u + ": only local files are read");
-                continue;
+            LocalFiles.Target target = files.resolve(url, n.pos().file(), true);
+            switch (target.kind()) {
+                case REMOTE -> {
+                    warnings.add(n.pos(), "Inline " + url.trim() + ": only local files are read");
+                    continue;
+                }
+                case REFUSED -> {
+                    warnings.add(n.pos(), LocalFiles.refused("Inline", url));
+                    continue;
+                }
+                case MISSING -> {
+                    continue;
+                }
+                default -> {
+                    // LOCAL: read below
+                }
             }
-            if (u.startsWith("file:")) {
-                u = u.substring(5).replaceFirst("^//(localhost)?", "");
-            }
-            int hash = u.indexOf('#');
-            if (hash >= 0) {
-                u = u.substring(0, hash);
-            }
-            Path p = (base == null ? Path.of(u) : base.resolve(u)).toAbsolutePath().normalize();
-            if (!Files.isRegularFile(p)) {
-                continue;
-            }
+            Path p = target.path();
             if (inlineStack.contains(p)) {
                 warnings.add(n.pos(), "Inline " + url + " includes itself (cycle " + cycleText(p)
                         + "): not expanded again");
@@ -152,7 +178,12 @@ final class SceneWalker {
             }
             VrmlScene sc = inlineCache.get(p);
             if (sc == null) {
-                sc = VrmlParser.parse(p);
+                if (inlineCache.size() >= limits.maxInlineFiles()) {
+                    throw new VrmlException(n.pos().file(), n.pos().line(), n.pos().column(), "more than "
+                            + VrmlLimits.count(limits.maxInlineFiles()) + " files through Inline, the limit of one "
+                            + "conversion");
+                }
+                sc = VrmlParser.parse(p, budget);
                 inlineCache.put(p, sc);
                 warnings.addAll(sc.warnings());
             }

@@ -79,6 +79,9 @@ final class ShapeWriter {
     private final Warnings warnings;
     private final Materials materials;
     private final Textures textures;
+    private final VrmlLimits limits;
+    /** Vertices of the meshes written so far (a shared mesh once). */
+    private long vertices;
     private final Map<ShareKey, Integer> shareableUses = new HashMap<>();
     private final Map<ShareKey, SharedMesh> sharedMeshes = new HashMap<>();
     long triangles;
@@ -86,12 +89,13 @@ final class ShapeWriter {
     long points;
     int texts;
 
-    ShapeWriter(GltfBuilder gltf, SiteFrame site, Warnings warnings) {
+    ShapeWriter(GltfBuilder gltf, SiteFrame site, Warnings warnings, LocalFiles files, VrmlLimits limits) {
         this.gltf = gltf;
         this.site = site;
         this.warnings = warnings;
-        this.materials = new Materials(gltf);
-        this.textures = new Textures(warnings);
+        this.limits = limits;
+        this.materials = new Materials(gltf, warnings);
+        this.textures = new Textures(warnings, files, limits);
     }
 
     /** Writes every use, sharing a mesh between the uses that can share one. */
@@ -143,6 +147,7 @@ final class ShapeWriter {
         if (prim == null) {
             return;
         }
+        spend(prim, geom);
         count(prim);
         TreeNode t = new TreeNode(name);
         t.mesh = gltf.addMesh(Mesh.of(name, prim));
@@ -163,6 +168,9 @@ final class ShapeWriter {
             Matrix4d f = key.mirrored() ? new Matrix4d().scaling(-1, 1, 1) : new Matrix4d();
             Frame frame = Frame.meshOwn(f);
             Primitive prim = primitive(key.geometry(), key.appearance(), frame);
+            if (prim != null) {
+                spend(prim, key.geometry());
+            }
             sm = prim == null ? null : new SharedMesh(gltf.addMesh(Mesh.of(name, prim)), prim, frame.anchor);
             sharedMeshes.put(key, sm);
             if (sm == null) {
@@ -183,6 +191,16 @@ final class ShapeWriter {
         node.translation = ModelFrame.toGltf(site, t);
         node.rotationAndScale(rs);
         su.parent().children.add(node);
+    }
+
+    /** Counts a new mesh's vertices; fails past {@link VrmlLimits#maxVertices()}. */
+    private void spend(Primitive prim, VrmlNode geom) throws VrmlException {
+        vertices += prim.vertexCount();
+        if (vertices > limits.maxVertices()) {
+            throw new VrmlException(geom.pos().file(), geom.pos().line(), geom.pos().column(), geom.typeName()
+                    + ": the .glb would hold more than " + VrmlLimits.count(limits.maxVertices())
+                    + " vertices, the limit of one conversion");
+        }
     }
 
     private void count(Primitive prim) {
@@ -301,8 +319,8 @@ final class ShapeWriter {
                     g.bool("side", true), g.bool("top", true), g.bool("bottom", true));
             case "Cone" -> local = Shapes.cone(g.number("bottomRadius", 1), g.number("height", 2), g.bool("side", true),
                     g.bool("bottom", true));
-            case "ElevationGrid" -> local = Grids.elevationGrid(g);
-            case "Extrusion" -> local = Grids.extrusion(g);
+            case "ElevationGrid" -> local = Grids.elevationGrid(g, limits.maxVertices());
+            case "Extrusion" -> local = Grids.extrusion(g, limits.maxVertices());
             default -> local = indexedFaceSet(g);
         }
         if (local == null || local.coordIndex().length == 0) {

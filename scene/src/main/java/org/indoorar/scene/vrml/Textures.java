@@ -1,32 +1,43 @@
 package org.indoorar.scene.vrml;
 
 import java.awt.image.BufferedImage;
+import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.HashMap;
+import java.util.Iterator;
 import java.util.Map;
 import javax.imageio.ImageIO;
+import javax.imageio.ImageReader;
+import javax.imageio.stream.ImageInputStream;
+import javax.imageio.stream.MemoryCacheImageInputStream;
 import org.indoorar.gltf.Texture;
+import org.indoorar.scene.vrml.parse.SourceText;
 import org.indoorar.scene.vrml.parse.VrmlNode;
 
 /**
  * The texture of an Appearance, embedded in the .glb: an ImageTexture's first readable local file
  * (PNG and JPEG as they are, GIF and other formats re-encoded as PNG), or a PixelTexture's pixels
- * as PNG. Each texture node is read once.
+ * as PNG. Each texture node is read once. URLs are resolved by {@link LocalFiles}: a file outside
+ * the allowed folders is refused with a warning and left out. An image's size is read from its
+ * header before anything is decoded, and one over {@link VrmlLimits#maxTexturePixels()} is an
+ * error; an image that cannot be decoded is a warning (drawn untextured).
  */
 final class Textures {
 
     private final Warnings warnings;
+    private final LocalFiles files;
+    private final VrmlLimits limits;
     private final Map<VrmlNode, Texture> textures = new HashMap<>();
 
-    Textures(Warnings warnings) {
+    Textures(Warnings warnings, LocalFiles files, VrmlLimits limits) {
         this.warnings = warnings;
+        this.files = files;
+        this.limits = limits;
     }
 
     /** The texture of {@code app}, or null when it has none or it cannot be read (a warning says why). */
-    Texture texture(VrmlNode app) throws IOException {
+    Texture texture(VrmlNode app) throws IOException, VrmlException {
         VrmlNode tn = app == null ? null : app.node("texture");
         if (tn == null) {
             return null;
@@ -47,38 +58,72 @@ final class Textures {
         return t;
     }
 
-    private Texture imageTexture(VrmlNode tn) throws IOException {
-        Path base = tn.pos().file() == null ? Path.of(".") : tn.pos().file().toAbsolutePath().getParent();
+    private Texture imageTexture(VrmlNode tn) throws IOException, VrmlException {
         boolean rs = tn.bool("repeatS", true);
         boolean rt = tn.bool("repeatT", true);
         for (String url : tn.strings("url")) {
-            String u = url.trim();
-            if (u.matches("(?i)(https?|ftp|urn):.*")) {
+            LocalFiles.Target target = files.resolve(url, tn.pos().file(), false);
+            if (target.kind() == LocalFiles.Kind.REFUSED) {
+                warnings.add(tn.pos(), LocalFiles.refused("ImageTexture", url));
                 continue;
             }
-            if (u.startsWith("file:")) {
-                u = u.substring(5).replaceFirst("^//(localhost)?", "");
-            }
-            Path p = base.resolve(u).normalize();
-            if (!Files.isRegularFile(p)) {
+            if (target.kind() != LocalFiles.Kind.LOCAL) {
                 continue;
             }
-            byte[] bytes = Files.readAllBytes(p);
-            String mime = Texture.sniffMimeType(bytes);
-            if (mime == null) {
-                BufferedImage img = ImageIO.read(p.toFile());
-                if (img == null) {
-                    warnings.add(tn.pos(), "ImageTexture " + url + ": unreadable image format");
-                    return null;
-                }
-                bytes = png(img);
-                mime = "image/png";
+            byte[] bytes;
+            try {
+                bytes = SourceText.readAtMost(target.path(), limits.maxFileBytes());
+            } catch (VrmlException e) {
+                throw error(tn, "ImageTexture \"" + url + "\": " + e.problem());
             }
-            return new Texture(bytes, mime, rs, rt, null);
+            return image(tn, url, bytes, rs, rt);
         }
         warnings.add(tn.pos(), "ImageTexture: none of " + tn.strings("url")
                 + " is a readable local file; drawn untextured");
         return null;
+    }
+
+    /**
+     * The texture of an image file's bytes: its size checked from the header, PNG and JPEG kept as
+     * they are, other formats decoded and re-encoded as PNG.
+     */
+    private Texture image(VrmlNode tn, String url, byte[] bytes, boolean rs, boolean rt) throws IOException,
+            VrmlException {
+        try (ImageInputStream in = new MemoryCacheImageInputStream(new ByteArrayInputStream(bytes))) {
+            Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
+            if (!readers.hasNext()) {
+                warnings.add(tn.pos(), "ImageTexture " + url + ": unreadable image format");
+                return null;
+            }
+            ImageReader reader = readers.next();
+            try {
+                reader.setInput(in, true, true);
+                long w = reader.getWidth(0);
+                long h = reader.getHeight(0);
+                if (w * h > limits.maxTexturePixels()) {
+                    throw error(tn, "ImageTexture \"" + url + "\": " + w + " x " + h + " pixels, over the limit of "
+                            + VrmlLimits.count(limits.maxTexturePixels()) + " pixels");
+                }
+                String mime = Texture.sniffMimeType(bytes);
+                if (mime != null) {
+                    return new Texture(bytes, mime, rs, rt, null);
+                }
+                BufferedImage img = reader.read(0);
+                return new Texture(png(img), "image/png", rs, rt, null);
+            } catch (VrmlException e) {
+                throw e;
+            } catch (IOException | RuntimeException e) {
+                // a corrupt or truncated image (ImageIO's readers throw both kinds)
+                warnings.add(tn.pos(), "ImageTexture " + url + ": the image cannot be decoded; drawn untextured");
+                return null;
+            } finally {
+                reader.dispose();
+            }
+        }
+    }
+
+    private static VrmlException error(VrmlNode n, String message) {
+        return new VrmlException(n.pos().file(), n.pos().line(), n.pos().column(), message);
     }
 
     private Texture pixelTexture(VrmlNode tn) throws IOException {

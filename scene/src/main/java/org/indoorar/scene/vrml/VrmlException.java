@@ -13,4 +13,9 @@ public final class VrmlException extends InputException {
     public VrmlException(Path file, int line, int column, String message) {
         super(SourcePos.format(file, line, column) + ": " + message, file, line, column, message, null);
     }
+
+    /** A problem of the whole file (no line): the message is {@code file: what is wrong}. */
+    public VrmlException(Path file, String message) {
+        super((file == null ? "<text>" : file.toString()) + ": " + message, file, 0, 0, message, null);
+    }
 }

@@ -9,6 +9,7 @@ import org.indoorar.gltf.GltfBuilder;
 import org.indoorar.gltf.Origin;
 import org.indoorar.scene.vrml.WalkedScene.LightUse;
 import org.indoorar.scene.vrml.WalkedScene.ViewpointUse;
+import org.indoorar.scene.vrml.parse.NodeBudget;
 import org.indoorar.scene.vrml.parse.VrmlParser;
 import org.indoorar.scene.vrml.parse.VrmlScene;
 
@@ -83,9 +84,10 @@ public final class VrmlToGltf {
      * @throws IOException   when a file cannot be read or written
      */
     public static ConversionReport convert(Path in, Path out, ConvertOptions options) throws IOException, VrmlException {
-        VrmlScene scene = VrmlParser.parse(in);
+        NodeBudget budget = new NodeBudget(options.limits());
+        VrmlScene scene = VrmlParser.parse(in, budget);
         VrmlToGltf c = new VrmlToGltf(options);
-        GltfBuilder b = c.build(scene);
+        GltfBuilder b = c.build(scene, budget);
         b.assetExtra("indoorar:source", in.getFileName().toString());
         b.write(out);
         return c.report;
@@ -95,20 +97,21 @@ public final class VrmlToGltf {
     public static GltfBuilder toGltf(VrmlScene scene, ConvertOptions options, List<VrmlWarning> warningsOut)
             throws IOException, VrmlException {
         VrmlToGltf c = new VrmlToGltf(options);
-        GltfBuilder b = c.build(scene);
+        GltfBuilder b = c.build(scene, new NodeBudget(options.limits()));
         warningsOut.addAll(c.warnings.list());
         return b;
     }
 
-    private GltfBuilder build(VrmlScene scene) throws IOException, VrmlException {
+    private GltfBuilder build(VrmlScene scene, NodeBudget budget) throws IOException, VrmlException {
         warnings.addAll(scene.warnings());
+        LocalFiles files = new LocalFiles(scene.file(), options.allowedRoots());
         // pass 1: the tree of named groups and every use of a Shape, a light and a Viewpoint
-        WalkedScene walked = SceneWalker.walk(scene, options, warnings);
+        WalkedScene walked = SceneWalker.walk(scene, options, warnings, files, budget);
         SiteFrame site = ModelFrame.siteFrameAt(OriginChoice.choose(options, walked.shapes()));
         GltfBuilder gltf = new GltfBuilder().generator("IndoorAR VRML97 converter")
                 .origin(Origin.of(site, options.crs()));
         // pass 2: meshes, lights and cameras on that tree
-        ShapeWriter shapes = new ShapeWriter(gltf, site, warnings);
+        ShapeWriter shapes = new ShapeWriter(gltf, site, warnings, files, options.limits());
         shapes.writeAll(walked.shapes());
         for (LightUse l : walked.lights()) {
             Lights.write(l, gltf, site, warnings);

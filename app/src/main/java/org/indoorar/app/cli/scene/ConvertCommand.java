@@ -4,6 +4,8 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
@@ -11,7 +13,6 @@ import org.indoorar.app.cli.Vec3Converter;
 import org.indoorar.common.geom.Vec3;
 import org.indoorar.scene.vrml.ConversionReport;
 import org.indoorar.scene.vrml.ConvertOptions;
-import org.indoorar.scene.vrml.VrmlException;
 import org.indoorar.scene.vrml.VrmlToGltf;
 import org.indoorar.scene.vrml.VrmlWarning;
 import picocli.CommandLine.Command;
@@ -25,8 +26,12 @@ import picocli.CommandLine.Spec;
         description = {"Convert a VRML97 file (.wrl, '#VRML V2.0 utf8') to glTF 2.0 binary (.glb).",
                 "",
                 "DEF names become glTF node names (the element ids) and Viewpoints become cameras. Inline files "
-                        + "are read relative to the file naming them. What cannot be converted (Script, "
-                        + "EXTERNPROTO, ROUTE, Text...) is listed as warnings on stderr. A bad file exits 2 with "
+                        + "and textures are read relative to the file naming them, and only from the folder of "
+                        + "IN.wrl (and its subfolders) or an --allow-root folder: an absolute path, a '../' out of "
+                        + "it or a file: URL elsewhere is refused with a warning and left out. What cannot be "
+                        + "converted (Script, EXTERNPROTO, ROUTE, Text...) is listed as warnings on stderr. A bad "
+                        + "file, or one past the converter's limits (200 deep, 1,000,000 nodes, 1,000 Inline "
+                        + "files, 10,000,000 vertices, 4096 x 4096 texture pixels, 256 MiB a file), exits 2 with "
                         + "file:line:column."})
 public final class ConvertCommand implements Callable<Integer> {
 
@@ -48,6 +53,10 @@ public final class ConvertCommand implements Callable<Integer> {
     @Option(names = "--no-inline", description = "Do not read Inline files.")
     boolean noInline;
 
+    @Option(names = "--allow-root", paramLabel = "DIR", description = {"Also read Inline and texture files under DIR "
+            + "(repeatable). Default: only the folder of IN.wrl."})
+    List<Path> allowRoots = new ArrayList<>();
+
     @Option(names = {"-q", "--quiet"}, description = "Do not print warnings.")
     boolean quiet;
 
@@ -59,10 +68,15 @@ public final class ConvertCommand implements Callable<Integer> {
         if (!Files.isRegularFile(in)) {
             throw new UserError(in + ": no such file");
         }
+        for (Path root : allowRoots) {
+            if (!Files.isDirectory(root)) {
+                throw new UserError("--allow-root " + root + ": not a folder");
+            }
+        }
         PrintWriter err = spec.commandLine().getErr();
         long t0 = System.nanoTime();
-        ConversionReport r;
-        r = VrmlToGltf.convert(in, out, new ConvertOptions(Vec3Converter.array(origin), crs, !noInline));
+        ConversionReport r = VrmlToGltf.convert(in, out, new ConvertOptions(Vec3Converter.array(origin), crs,
+                !noInline).withAllowedRoots(allowRoots));
         if (!quiet) {
             for (VrmlWarning w : r.warnings()) {
                 err.println("warning: " + w);

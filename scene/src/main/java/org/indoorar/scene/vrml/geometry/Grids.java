@@ -4,13 +4,18 @@ import org.indoorar.scene.vrml.parse.VrmlNode;
 import org.joml.Quaterniond;
 import org.joml.Vector3d;
 
-/** ElevationGrid and Extrusion as {@link FaceSet}s in the node's local frame (VRML97 6.17, 6.18). */
+/**
+ * ElevationGrid and Extrusion as {@link FaceSet}s in the node's local frame (VRML97 6.17, 6.18).
+ * Both generate far more points than they are given (an Extrusion one per spine point and cross
+ * section point), so the count is checked against a limit before anything is made. Problems are
+ * {@link IllegalArgumentException}s whose message the caller puts after the node's place.
+ */
 public final class Grids {
 
     private Grids() {
     }
 
-    public static FaceSet elevationGrid(VrmlNode g) {
+    public static FaceSet elevationGrid(VrmlNode g, long maxPoints) {
         int nx = g.int32("xDimension", 0);
         int nz = g.int32("zDimension", 0);
         double dx = g.number("xSpacing", 1);
@@ -19,8 +24,12 @@ public final class Grids {
         if (nx < 2 || nz < 2) {
             return null;
         }
+        if ((long) nx * nz > maxPoints) {
+            throw new IllegalArgumentException(nx + " x " + nz + " points, over the limit of " + count(maxPoints)
+                    + " vertices");
+        }
         if (h.length < (long) nx * nz) {
-            throw new IllegalArgumentException("ElevationGrid: " + h.length + " heights for " + nx + " x " + nz);
+            throw new IllegalArgumentException(h.length + " heights for " + nx + " x " + nz);
         }
         double[] pts = new double[nx * nz * 3];
         double[] tex = new double[nx * nz * 2];
@@ -57,15 +66,20 @@ public final class Grids {
                 g.number("creaseAngle", 0));
     }
 
-    public static FaceSet extrusion(VrmlNode g) {
+    public static FaceSet extrusion(VrmlNode g, long maxPoints) {
         double[] cs = g.has("crossSection") ? g.doubles("crossSection") : new double[] {1, 1, 1, -1, -1, -1, -1, 1, 1, 1};
         double[] sp = g.has("spine") ? g.doubles("spine") : new double[] {0, 0, 0, 0, 1, 0};
-        double[] sc = g.has("scale") ? g.doubles("scale") : new double[] {1, 1};
-        double[] or = g.has("orientation") ? g.doubles("orientation") : new double[] {0, 0, 1, 0};
+        double[] sc = g.doubles("scale").length >= 2 ? g.doubles("scale") : new double[] {1, 1};
+        double[] or = g.doubles("orientation").length >= 4 ? g.doubles("orientation") : new double[] {0, 0, 1, 0};
         int nc = cs.length / 2;
         int ns = sp.length / 3;
         if (nc < 2 || ns < 2) {
             return null;
+        }
+        long points = (long) ns * nc;
+        if (points > maxPoints) {
+            throw new IllegalArgumentException(ns + " spine points x " + nc + " cross-section points make "
+                    + count(points) + " vertices, over the limit of " + count(maxPoints));
         }
         boolean closedSpine = ns > 2 && same(sp, 0, ns - 1, 3);
         boolean closedCs = nc > 2 && cs[0] == cs[(nc - 1) * 2] && cs[1] == cs[(nc - 1) * 2 + 1];
@@ -201,5 +215,9 @@ public final class Grids {
             }
         }
         return true;
+    }
+
+    private static String count(long n) {
+        return String.format(java.util.Locale.ROOT, "%,d", n);
     }
 }

@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import org.indoorar.scene.vrml.SourcePos;
 import org.indoorar.scene.vrml.VrmlException;
+import org.indoorar.scene.vrml.VrmlLimits;
 import org.indoorar.scene.vrml.parse.Lexer.Kind;
 
 /**
@@ -16,10 +17,12 @@ final class FieldValues {
 
     private final Lexer lex;
     private final VrmlParser parser;
+    private final VrmlLimits limits;
 
-    FieldValues(Lexer lex, VrmlParser parser) {
+    FieldValues(Lexer lex, VrmlParser parser, VrmlLimits limits) {
         this.lex = lex;
         this.parser = parser;
+        this.limits = limits;
     }
 
     /** Reads one value of type {@code t}; {@code what} names the field in messages (e.g. {@code Box.size}). */
@@ -125,11 +128,18 @@ final class FieldValues {
     }
 
     private int[] image(String what) throws VrmlException {
+        SourcePos at = lex.tokenPos();
         int w = lex.integer(what + " width");
         int h = lex.integer(what + " height");
         int c = lex.integer(what + " components");
-        if (w < 0 || h < 0 || c < 0 || c > 4 || (long) w * h > 16_000_000) {
-            throw lex.errorHere(what + ": bad image size " + w + " x " + h + " x " + c);
+        if (w < 0 || h < 0 || c < 0 || c > 4) {
+            throw new VrmlException(at.file(), at.line(), at.column(), what + ": bad image size " + w + " x " + h
+                    + " x " + c);
+        }
+        if ((long) w * h > limits.maxTexturePixels()) {
+            throw new VrmlException(at.file(), at.line(), at.column(), what + ": " + w + " x " + h
+                    + " pixels, over the limit of "
+                    + String.format(java.util.Locale.ROOT, "%,d", limits.maxTexturePixels()) + " pixels");
         }
         int[] out = new int[3 + w * h];
         out[0] = w;

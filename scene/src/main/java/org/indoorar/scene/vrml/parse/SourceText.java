@@ -1,6 +1,7 @@
 package org.indoorar.scene.vrml.parse;
 
 import java.io.IOException;
+import java.io.InputStream;
 import java.nio.ByteBuffer;
 import java.nio.CharBuffer;
 import java.nio.charset.CharsetDecoder;
@@ -12,14 +13,14 @@ import java.nio.file.Path;
 import org.indoorar.scene.vrml.VrmlException;
 
 /** A VRML file's text: UTF-8 (VRML97's classic encoding), refused with line and column where it is not. */
-final class SourceText {
+public final class SourceText {
 
     private SourceText() {
     }
 
-    /** The decoded text of {@code file}. */
-    static String read(Path file) throws IOException, VrmlException {
-        byte[] bytes = Files.readAllBytes(file);
+    /** The decoded text of {@code file}, refused when it is larger than {@code maxBytes}. */
+    static String read(Path file, long maxBytes) throws IOException, VrmlException {
+        byte[] bytes = readAtMost(file, maxBytes);
         CharsetDecoder dec = StandardCharsets.UTF_8.newDecoder()
                 .onMalformedInput(CodingErrorAction.REPORT).onUnmappableCharacter(CodingErrorAction.REPORT);
         ByteBuffer in = ByteBuffer.wrap(bytes);
@@ -41,5 +42,21 @@ final class SourceText {
         dec.flush(out);
         out.flip();
         return out.toString();
+    }
+
+    /**
+     * The bytes of a file of at most {@code maxBytes}; a larger file (or an endless one, such as a
+     * device) is refused after reading one byte past the limit, never read to its end.
+     */
+    public static byte[] readAtMost(Path file, long maxBytes) throws IOException {
+        try (InputStream in = Files.newInputStream(file)) {
+            int cap = (int) Math.min(Integer.MAX_VALUE - 16, maxBytes + 1);
+            byte[] bytes = in.readNBytes(cap);
+            if (bytes.length > maxBytes) {
+                throw new VrmlException(file, "larger than " + String.format(java.util.Locale.ROOT, "%,d",
+                        maxBytes) + " bytes, the limit of a file");
+            }
+            return bytes;
+        }
     }
 }

@@ -22,6 +22,7 @@ public final class VrmlNode {
     private final SourcePos pos;
     private String defName;
     private final Map<String, Object> fields = new LinkedHashMap<>();
+    private int height = 1;
 
     VrmlNode(NodeType type, SourcePos pos) {
         this.type = type;
@@ -54,6 +55,26 @@ public final class VrmlNode {
 
     void set(String field, Object value) {
         fields.put(field, value);
+    }
+
+    /** Nodes on the longest path down from this one, this one included (1 for a node without node fields). */
+    int height() {
+        return height;
+    }
+
+    /** Computes {@link #height()} from the node fields, once they are all set (their nodes are complete). */
+    void seal() {
+        int h = 0;
+        for (Object v : fields.values()) {
+            if (v instanceof VrmlNode n) {
+                h = Math.max(h, n.height);
+            } else if (v instanceof List<?> l && !l.isEmpty() && l.get(0) instanceof VrmlNode) {
+                for (Object o : l) {
+                    h = Math.max(h, ((VrmlNode) o).height);
+                }
+            }
+        }
+        height = h + 1;
     }
 
     /** The fields given in the file (absent fields take their VRML default). */

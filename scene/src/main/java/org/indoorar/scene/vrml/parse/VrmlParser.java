@@ -50,21 +50,35 @@ public final class VrmlParser {
     private final Deque<Scope> scopes = new ArrayDeque<>();
     private final List<VrmlWarning> warnings = new ArrayList<>();
     private final List<VrmlScene.Route> routes = new ArrayList<>();
+    private final NodeBudget budget;
     private int scriptCount;
+    /** Node bodies and PROTO bodies open around the token being read: the parser's recursion. */
+    private int depth;
 
-    private VrmlParser(String text, Path file, int offset, int line) {
+    private VrmlParser(String text, Path file, int offset, int line, NodeBudget budget) {
         this.lex = new Lexer(text, file, offset, line);
         this.file = file;
-        this.values = new FieldValues(lex, this);
+        this.budget = budget;
+        this.values = new FieldValues(lex, this, budget.limits());
     }
 
-    /** Reads and parses a file. */
+    /** Reads and parses a file, within {@link org.indoorar.scene.vrml.VrmlLimits#DEFAULT}. */
     public static VrmlScene parse(Path file) throws IOException, VrmlException {
-        return parse(SourceText.read(file), file);
+        return parse(file, NodeBudget.defaults());
+    }
+
+    /** Reads and parses a file, counting its nodes in {@code budget} (shared by the files of one conversion). */
+    public static VrmlScene parse(Path file, NodeBudget budget) throws IOException, VrmlException {
+        return parse(SourceText.read(file, budget.limits().maxFileBytes()), file, budget);
     }
 
     /** Parses VRML text; {@code file} is used in messages and may be null. */
     public static VrmlScene parse(String text, Path file) throws VrmlException {
+        return parse(text, file, NodeBudget.defaults());
+    }
+
+    /** Parses VRML text, counting its nodes in {@code budget}; {@code file} is used in messages and may be null. */
+    public static VrmlScene parse(String text, Path file, NodeBudget budget) throws VrmlException {
         int start = text.startsWith("\uFEFF") ? 1 : 0;
         int eol = text.indexOf('\n', start);
         String header = (eol < 0 ? text.substring(start) : text.substring(start, eol)).replace("\r", "");
@@ -76,7 +90,7 @@ public final class VrmlParser {
                     + (header.length() > 60 ? header.substring(0, 60) + "..." : header) + "'";
             throw new VrmlException(file, 1, 1, why);
         }
-        VrmlParser p = new VrmlParser(text, file, eol < 0 ? text.length() : eol + 1, 2);
+        VrmlParser p = new VrmlParser(text, file, eol < 0 ? text.length() : eol + 1, 2, budget);
         return p.parseScene();
     }
 
@@ -186,6 +200,18 @@ public final class VrmlParser {
     }
 
     private VrmlNode node(String typeName, SourcePos at) throws VrmlException {
+        if (depth >= budget.limits().maxNesting()) {
+            throw budget.nestedTooDeep(at);
+        }
+        depth++;
+        try {
+            return nodeBody(typeName, at);
+        } finally {
+            depth--;
+        }
+    }
+
+    private VrmlNode nodeBody(String typeName, SourcePos at) throws VrmlException {
         Proto proto = findProto(typeName);
         NodeType type = proto != null ? proto.iface() : NodeTypes.builtIn(typeName);
         if (type == null) {
@@ -193,6 +219,7 @@ public final class VrmlParser {
         }
         boolean script = proto == null && typeName.equals("Script");
         Map<String, FieldType> scriptFields = script ? new LinkedHashMap<>() : null;
+        budget.spend(at);
         VrmlNode n = new VrmlNode(type, at);
         lex.expect(Kind.LBRACE, "'{' after " + typeName);
         while (!lex.peekIs(Kind.RBRACE)) {
@@ -252,9 +279,11 @@ public final class VrmlParser {
             warnings.add(new VrmlWarning(at, "Script not run (" + (url.length() > 40 ? url.substring(0, 40) + "..."
                     : url) + "): scripted behaviour is not converted"));
         }
+        n.seal();
         if (proto != null) {
-            return ProtoExpansion.instantiate(proto, n, at);
+            return ProtoExpansion.instantiate(proto, n, at, budget);
         }
+        budget.checkHeight(n, at);
         return n;
     }
 
@@ -330,6 +359,18 @@ public final class VrmlParser {
     /** {@code PROTO name [ interface ] { body }}. */
     private void proto() throws VrmlException {
         SourcePos at = lex.tokenPos();
+        if (depth >= budget.limits().maxNesting()) {
+            throw budget.nestedTooDeep(at);
+        }
+        depth++;
+        try {
+            protoDeclaration(at);
+        } finally {
+            depth--;
+        }
+    }
+
+    private void protoDeclaration(SourcePos at) throws VrmlException {
         lex.word("PROTO");
         SourcePos npos = lex.tokenPos();
         String name = lex.word("a PROTO name");
