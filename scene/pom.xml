@@ -22,5 +22,15 @@
     <dependency><groupId>org.joml</groupId><artifactId>joml</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><type>test-jar</type><scope>test</scope></dependency>
+    <!-- fuzz tests; its own JUnit 5.9 would win over the build's 5.13 and break discovery -->
+    <dependency>
+      <groupId>com.code-intelligence</groupId><artifactId>jazzer-junit</artifactId><scope>test</scope>
+      <exclusions>
+        <exclusion><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter-api</artifactId></exclusion>
+        <exclusion><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter-params</artifactId></exclusion>
+        <exclusion><groupId>org.junit.platform</groupId><artifactId>junit-platform-commons</artifactId></exclusion>
+        <exclusion><groupId>org.junit.platform</groupId><artifactId>junit-platform-launcher</artifactId></exclusion>
+      </exclusions>
+    </dependency>
   </dependencies>
 </project>

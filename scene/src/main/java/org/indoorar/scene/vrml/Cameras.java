@@ -24,7 +24,7 @@ final class Cameras {
     }
 
     static void write(ViewpointUse use, VrmlNode navigationInfo, GltfBuilder gltf, SiteFrame site,
-                      Warnings warnings) {
+                      Warnings warnings) throws VrmlException {
         VrmlNode n = use.viewpoint();
         Matrix4d m = use.m();
         double[] p = n.vec("position", 0, 0, 10);
@@ -60,7 +60,18 @@ final class Cameras {
             }
         }
         TreeNode t = use.node();
-        t.camera = gltf.addCamera(new Camera(t.name, (float) fov, (float) znear, (float) zfar, 0));
+        if (!Float.isFinite((float) znear) || !Float.isFinite((float) zfar)) {
+            throw new VrmlException(n.pos().file(), n.pos().line(), n.pos().column(), "Viewpoint: clipping planes "
+                    + znear + " .. " + zfar + " are out of the range of a float");
+        }
+        Camera camera;
+        try {
+            camera = new Camera(t.name, (float) fov, (float) znear, (float) zfar, 0);
+        } catch (IllegalArgumentException e) {
+            // clipping planes scaled past what a float holds (or to zero)
+            throw new VrmlException(n.pos().file(), n.pos().line(), n.pos().column(), "Viewpoint: " + e.getMessage());
+        }
+        t.camera = gltf.addCamera(camera);
         t.translation = ModelFrame.toGltf(site, pos);
         if (q.x != 0 || q.y != 0 || q.z != 0) {
             t.rotation = new double[] {q.x, q.y, q.z, q.w};

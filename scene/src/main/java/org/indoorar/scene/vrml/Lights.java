@@ -19,25 +19,26 @@ final class Lights {
     private Lights() {
     }
 
-    static void write(LightUse use, GltfBuilder gltf, SiteFrame site, Warnings warnings) {
+    static void write(LightUse use, GltfBuilder gltf, SiteFrame site, Warnings warnings) throws VrmlException {
         VrmlNode n = use.light();
         if (!n.bool("on", true)) {
             warnings.add(n.pos(), n.typeName() + " is off: not converted");
             return;
         }
         double[] c = n.vec("color", 1, 1, 1);
-        float intensity = (float) n.number("intensity", 1);
+        float intensity = toFloat(n, "intensity", n.number("intensity", 1));
         Light.Type type = switch (n.typeName()) {
             case "DirectionalLight" -> Light.Type.DIRECTIONAL;
             case "PointLight" -> Light.Type.POINT;
             default -> Light.Type.SPOT;
         };
-        float range = type == Light.Type.DIRECTIONAL ? 0 : (float) n.number("radius", 100);
+        float range = type == Light.Type.DIRECTIONAL ? 0 : toFloat(n, "radius", n.number("radius", 100));
         float outer = (float) Math.min(Math.PI / 2, n.number("cutOffAngle", 0.785398));
         float inner = (float) Math.min(outer * 0.999, n.number("beamWidth", 1.570796));
-        int l = gltf.addLight(new Light(n.defName(), type, new float[] {(float) c[0], (float) c[1], (float) c[2]},
+        int l = gltf.addLight(new Light(n.defName(), type, new float[] {toFloat(n, "color", c[0]),
+                toFloat(n, "color", c[1]), toFloat(n, "color", c[2])},
                 intensity, range, inner, outer));
-        TreeNode t = new TreeNode(n.defName());
+        TreeNode t = new TreeNode(n.defName(), n.pos());
         t.light = l;
         Matrix4d m = use.m();
         if (type != Light.Type.POINT) {
@@ -55,5 +56,15 @@ final class Lights {
             t.translation = ModelFrame.toGltf(site, v);
         }
         use.parent().children.add(t);
+    }
+
+    /** A field's value as a float; one past a float's range cannot be written. */
+    private static float toFloat(VrmlNode n, String field, double v) throws VrmlException {
+        float f = (float) v;
+        if (!Float.isFinite(f)) {
+            throw new VrmlException(n.pos().file(), n.pos().line(), n.pos().column(), n.typeName() + "." + field + " "
+                    + v + " is out of the range of a float");
+        }
+        return f;
     }
 }

@@ -59,7 +59,7 @@ final class SceneWalker {
     static WalkedScene walk(VrmlScene scene, ConvertOptions options, Warnings warnings, LocalFiles files,
                             NodeBudget budget) throws IOException, VrmlException {
         SceneWalker w = new SceneWalker(options, warnings, files, budget);
-        TreeNode root = new TreeNode(null);
+        TreeNode root = new TreeNode(null, null);
         if (scene.file() != null) {
             Path main = scene.file().toAbsolutePath().normalize();
             try {
@@ -214,7 +214,8 @@ final class SceneWalker {
     /** A Viewpoint's node is placed now (keeping its order among its siblings); its camera is made in pass 2. */
     private void viewpoint(VrmlNode n, Matrix4d m, TreeNode parent) {
         String description = n.string("description", "");
-        TreeNode v = new TreeNode(n.defName() != null ? n.defName() : description.isBlank() ? null : description);
+        TreeNode v = new TreeNode(n.defName() != null ? n.defName() : description.isBlank() ? null : description,
+                n.pos());
         viewpoints.add(new ViewpointUse(n, new Matrix4d(m), v));
         parent.children.add(v);
     }

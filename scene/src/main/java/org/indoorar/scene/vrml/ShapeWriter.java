@@ -149,7 +149,7 @@ final class ShapeWriter {
         }
         spend(prim, geom);
         count(prim);
-        TreeNode t = new TreeNode(name);
+        TreeNode t = new TreeNode(name, shape.pos());
         t.mesh = gltf.addMesh(Mesh.of(name, prim));
         su.parent().children.add(t);
     }
@@ -186,7 +186,7 @@ final class ShapeWriter {
         double[][] rs = Transforms.decompose(m);
         double[] a = sm.anchor();
         Vector3d t = m.transformPosition(new Vector3d(a[0], a[1], a[2]));
-        TreeNode node = new TreeNode(name);
+        TreeNode node = new TreeNode(name, su.shape().pos());
         node.mesh = sm.mesh();
         node.translation = ModelFrame.toGltf(site, t);
         node.rotationAndScale(rs);

@@ -59,7 +59,7 @@ final class TextLabels {
             warnings.once("Text.length", geom.pos(), "Text length and maxExtent are not applied");
         }
         Vector3d p = use.m().getTranslation(new Vector3d());
-        TreeNode node = new TreeNode(name);
+        TreeNode node = new TreeNode(name, use.shape().pos());
         node.translation = ModelFrame.toGltf(site, p);
         node.rotationAndScale(rs);
         node.extras = Map.of(VrmlToGltf.TEXT_EXTRA, t);

@@ -14,6 +14,8 @@ import org.indoorar.scene.vrml.parse.VrmlNode;
 final class TreeNode {
 
     final String name;
+    /** The VRML node this one stands for (in messages), or null for the root. */
+    final SourcePos pos;
     final List<TreeNode> children = new ArrayList<>();
     int mesh = -1;
     int light = -1;
@@ -23,8 +25,9 @@ final class TreeNode {
     double[] scale;
     Map<String, Object> extras;
 
-    TreeNode(String name) {
+    TreeNode(String name, SourcePos pos) {
         this.name = name;
+        this.pos = pos;
     }
 
     /** A named group becomes a child node; an unnamed one is merged into this node (returned). */
@@ -32,7 +35,7 @@ final class TreeNode {
         if (n.defName() == null) {
             return this;
         }
-        TreeNode g = new TreeNode(n.defName());
+        TreeNode g = new TreeNode(n.defName(), n.pos());
         children.add(g);
         return g;
     }
@@ -47,8 +50,12 @@ final class TreeNode {
         }
     }
 
-    /** Adds this node and its subtree to {@code gltf} (children first) and returns its index; names go to {@code named}. */
-    int emit(GltfBuilder gltf, List<String> named) {
+    /**
+     * Adds this node and its subtree to {@code gltf} (children first) and returns its index; names
+     * go to {@code named}. Recursion is as deep as the tree, which the walk kept within the
+     * nesting limit.
+     */
+    int emit(GltfBuilder gltf, List<String> named) throws VrmlException {
         List<Integer> kids = new ArrayList<>();
         for (TreeNode c : children) {
             kids.add(c.emit(gltf, named));
@@ -56,6 +63,14 @@ final class TreeNode {
         if (name != null) {
             named.add(name);
         }
-        return gltf.addNode(new Node(name, kids, translation, rotation, scale, mesh, light, camera, extras));
+        Node node;
+        try {
+            node = new Node(name, kids, translation, rotation, scale, mesh, light, camera, extras);
+        } catch (IllegalArgumentException e) {
+            // a translation, rotation or scale that the transforms drove past the range of numbers
+            throw new VrmlException(pos.file(), pos.line(), pos.column(), "its transforms put it out of the range "
+                    + "of numbers (" + e.getMessage() + ")");
+        }
+        return gltf.addNode(node);
     }
 }

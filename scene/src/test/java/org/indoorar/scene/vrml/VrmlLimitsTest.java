@@ -263,4 +263,18 @@ class VrmlLimitsTest {
                 Path.of("p.wrl"))).isInstanceOf(VrmlException.class)
                 .hasMessage("p.wrl:2:22: PixelTexture.image: 5000 x 5000 pixels, over the limit of 16,777,216 pixels");
     }
+
+    @Test
+    void valuesThatTheTransformsDrivePastTheRangeOfNumbersAreAnErrorAtTheNode() throws IOException {
+        Path light = write("light.wrl", "#VRML V2.0 utf8\nTransform { scale 1e300 1e300 1e300 children\n"
+                + "  Transform { translation 1e300 0 0 children DEF Lamp PointLight {} } }\n");
+        assertThat(refused(light, ConvertOptions.defaults()).getMessage()).isEqualTo(light + ":3:55: its transforms put "
+                + "it out of the range of numbers (translation: non-finite value Infinity)");
+        Path intensity = write("intensity.wrl", "#VRML V2.0 utf8\nPointLight { intensity 1e300 }\n");
+        assertThat(refused(intensity, ConvertOptions.defaults()).getMessage()).isEqualTo(intensity + ":2:1: "
+                + "PointLight.intensity 1.0E300 is out of the range of a float");
+        Path view = write("view.wrl", "#VRML V2.0 utf8\nNavigationInfo { avatarSize [ 1e300 ] }\nViewpoint {}\n");
+        assertThat(refused(view, ConvertOptions.defaults()).getMessage()).startsWith(view + ":3:1: Viewpoint: clipping "
+                + "planes ");
+    }
 }

@@ -113,6 +113,10 @@ final class Lexer {
                     while (p < text.length() && !isDelimiter(text.charAt(p))) {
                         p++;
                     }
+                    if (p == pos) {
+                        // a control character (or DEL) that is not white space: no token starts with it
+                        throw error(tokLine, tokCol, String.format("unexpected character U+%04X", (int) c));
+                    }
                     tokEnd = p;
                 }
             }

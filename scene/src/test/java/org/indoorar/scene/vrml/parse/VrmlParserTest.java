@@ -157,4 +157,10 @@ class VrmlParserTest {
         assertThat(kids).hasSize(2);
         assertThat(kids.get(0)).isSameAs(kids.get(1)).isSameAs(s.roots().get(0).nodes("children").get(0));
     }
+
+    @Test
+    void aControlCharacterIsAnErrorNotAnEmptyName() {
+        assertThat(error("DEF \u0001 Group {}")).isEqualTo("t.wrl:2:5: unexpected character U+0001");
+        assertThat(error("Group { children [ \u007f ] }")).isEqualTo("t.wrl:2:20: unexpected character U+007F");
+    }
 }
