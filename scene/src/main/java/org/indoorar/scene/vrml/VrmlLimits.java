@@ -33,8 +33,8 @@ public record VrmlLimits(int maxNesting, long maxNodes, int maxInlineFiles, long
         }
     }
 
-    /** {@code n} with thousands separators, for messages. */
-    static String count(long n) {
+    /** {@code n} with thousands separators, as the limits are written in messages. */
+    public static String count(long n) {
         return String.format(java.util.Locale.ROOT, "%,d", n);
     }
 }

@@ -29,6 +29,7 @@ class VrmlConversionFuzzTest {
     static {
         try {
             FOLDER = Files.createTempDirectory("vrml-fuzz");
+            FOLDER.toFile().deleteOnExit();
             FILE = FOLDER.resolve("fuzz.wrl");
         } catch (IOException e) {
             throw new UncheckedIOException(e);

@@ -1,5 +1,6 @@
 package org.indoorar.scene.vrml.geometry;
 
+import org.indoorar.scene.vrml.VrmlLimits;
 import org.indoorar.scene.vrml.parse.VrmlNode;
 import org.joml.Quaterniond;
 import org.joml.Vector3d;
@@ -25,8 +26,8 @@ public final class Grids {
             return null;
         }
         if ((long) nx * nz > maxPoints) {
-            throw new IllegalArgumentException(nx + " x " + nz + " points, over the limit of " + count(maxPoints)
-                    + " vertices");
+            throw new IllegalArgumentException(nx + " x " + nz + " points, over the limit of "
+                    + VrmlLimits.count(maxPoints) + " vertices");
         }
         if (h.length < (long) nx * nz) {
             throw new IllegalArgumentException(h.length + " heights for " + nx + " x " + nz);
@@ -79,7 +80,7 @@ public final class Grids {
         long points = (long) ns * nc;
         if (points > maxPoints) {
             throw new IllegalArgumentException(ns + " spine points x " + nc + " cross-section points make "
-                    + count(points) + " vertices, over the limit of " + count(maxPoints));
+                    + VrmlLimits.count(points) + " vertices, over the limit of " + VrmlLimits.count(maxPoints));
         }
         boolean closedSpine = ns > 2 && same(sp, 0, ns - 1, 3);
         boolean closedCs = nc > 2 && cs[0] == cs[(nc - 1) * 2] && cs[1] == cs[(nc - 1) * 2 + 1];
@@ -215,9 +216,5 @@ public final class Grids {
             }
         }
         return true;
-    }
-
-    private static String count(long n) {
-        return String.format(java.util.Locale.ROOT, "%,d", n);
     }
 }

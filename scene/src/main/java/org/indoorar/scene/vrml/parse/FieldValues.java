@@ -139,7 +139,7 @@ final class FieldValues {
         if ((long) w * h > limits.maxTexturePixels()) {
             throw new VrmlException(at.file(), at.line(), at.column(), what + ": " + w + " x " + h
                     + " pixels, over the limit of "
-                    + String.format(java.util.Locale.ROOT, "%,d", limits.maxTexturePixels()) + " pixels");
+                    + VrmlLimits.count(limits.maxTexturePixels()) + " pixels");
         }
         int[] out = new int[3 + w * h];
         out[0] = w;

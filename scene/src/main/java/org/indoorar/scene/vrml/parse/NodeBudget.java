@@ -38,7 +38,7 @@ public final class NodeBudget {
     void spend(SourcePos at) throws VrmlException {
         if (++nodes > limits.maxNodes()) {
             throw new VrmlException(at.file(), at.line(), at.column(), "the scene makes more than "
-                    + String.format(java.util.Locale.ROOT, "%,d", limits.maxNodes())
+                    + VrmlLimits.count(limits.maxNodes())
                     + " nodes (each PROTO instance's copy counts), the limit of one conversion");
         }
     }

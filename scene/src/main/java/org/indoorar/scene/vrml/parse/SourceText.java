@@ -11,6 +11,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.indoorar.scene.vrml.VrmlException;
+import org.indoorar.scene.vrml.VrmlLimits;
 
 /** A VRML file's text: UTF-8 (VRML97's classic encoding), refused with line and column where it is not. */
 public final class SourceText {
@@ -53,8 +54,7 @@ public final class SourceText {
             int cap = (int) Math.min(Integer.MAX_VALUE - 16, maxBytes + 1);
             byte[] bytes = in.readNBytes(cap);
             if (bytes.length > maxBytes) {
-                throw new VrmlException(file, "larger than " + String.format(java.util.Locale.ROOT, "%,d",
-                        maxBytes) + " bytes, the limit of a file");
+                throw new VrmlException(file, "larger than " + VrmlLimits.count(maxBytes) + " bytes, the limit of a file");
             }
             return bytes;
         }
