@@ -30,9 +30,9 @@ import picocli.CommandLine.Spec;
                         + "IN.wrl (and its subfolders) or an --allow-root folder: an absolute path, a '../' out of "
                         + "it or a file: URL elsewhere is refused with a warning and left out. What cannot be "
                         + "converted (Script, EXTERNPROTO, ROUTE, Text...) is listed as warnings on stderr. A bad "
-                        + "file, or one past the converter's limits (200 deep, 1,000,000 nodes, 1,000 Inline "
-                        + "files, 10,000,000 vertices, 4096 x 4096 texture pixels, 256 MiB a file), exits 2 with "
-                        + "file:line:column."})
+                        + "file exits 2 with the file, line and column of what is wrong; so does one past the "
+                        + "converter's limits (200 deep, 1,000,000 nodes, 1,000 Inline files, 10,000,000 vertices, "
+                        + "4096 x 4096 texture pixels, 256 MiB a file)."})
 public final class ConvertCommand implements Callable<Integer> {
 
     @Parameters(index = "0", paramLabel = "IN.wrl", description = "The VRML97 file.")
