@@ -13,8 +13,9 @@ import java.util.Objects;
  *                      the floor of its bounding box's minimum corner
  * @param crs           the world CRS written beside the origin (e.g. {@code EPSG:32188}), or null
  * @param followInlines true to read Inline files (relative to the file that names them)
- * @param allowedRoots  folders, besides the scene's own, whose files Inline and ImageTexture URLs may
- *                      name (see {@link LocalFiles}); empty: the scene's folder only
+ * @param allowedRoots  folders, besides the scene's own (the folder of the file converted, its
+ *                      subfolders included), whose files Inline and ImageTexture URLs may name;
+ *                      empty: the scene's folder only
  * @param limits        how much the conversion may read, expand and write
  */
 public record ConvertOptions(double[] origin, String crs, boolean followInlines, List<Path> allowedRoots,

@@ -27,8 +27,8 @@ import org.indoorar.scene.vrml.parse.VrmlScene;
  * same appearance node, which a USE'd Shape, a Shape inside a USE'd group, or a USE'd geometry
  * under the same appearance gives) becomes one glTF mesh in the geometry's own frame, and each
  * use's node carries that use's whole transform as translation, rotation and scale (the
- * translation computed in double precision, minus the origin). Colours, normals, texture coordinates, ccw, solid and creaseAngle belong to the mesh.
- * Two exceptions: a use under a mirroring transform refers to a mirrored copy of the mesh (shared
+ * translation computed in double precision, minus the origin). Colours, normals, texture
+ * coordinates, ccw, solid and creaseAngle belong to the mesh. Two exceptions: a use under a mirroring transform refers to a mirrored copy of the mesh (shared
  * by all mirrored uses), so that every node keeps a positive determinant; a use whose transform
  * glTF cannot express (shear, from a non-uniform scale above a rotation, or a zero scale) is
  * baked. Geometry whose own coordinates lie beyond {@link ConvertOptions#AUTO_ORIGIN_LIMIT} is
@@ -51,10 +51,14 @@ import org.indoorar.scene.vrml.parse.VrmlScene;
  * model point in that site frame ({@link ModelFrame}, {@link org.indoorar.common.geom.SiteFrame}).
  *
  * <p>Materials map to metallic-roughness PBR: diffuseColor to base colour, transparency to alpha
- * (BLEND), emissiveColor to emissive, shininess to roughness = 1 - shininess, solid FALSE to
- * doubleSided. Colours are written unchanged. Textures (ImageTexture, PixelTexture) are embedded
- * (GIF and other formats re-encoded as PNG); TextureTransform is baked into the texture
- * coordinates.
+ * (BLEND), emissiveColor to the emissive factor, shininess to roughness = 1 - shininess, solid
+ * FALSE to doubleSided. Colours are written unchanged but for components outside 0..1, which are
+ * clamped. Textures (ImageTexture, PixelTexture) are embedded (GIF and other formats re-encoded
+ * as PNG); TextureTransform is baked into the texture coordinates.
+ *
+ * <p>Files: Inline and ImageTexture URLs are read only under the scene's folder or an allowed root
+ * ({@link ConvertOptions#allowedRoots()}); others are refused with a warning, unopened. Limits:
+ * {@link VrmlLimits}; past one, a {@link VrmlException} at the node.
  *
  * <p>Not thread-safe: one converter per conversion.
  */
