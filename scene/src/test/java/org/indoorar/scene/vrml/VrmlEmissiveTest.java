@@ -6,8 +6,8 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Map;
 import org.indoorar.gltf.GlbFile;
+import org.indoorar.gltf.model.GltfMaterial;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -20,39 +20,37 @@ class VrmlEmissiveTest {
     @TempDir
     Path dir;
 
-    @SuppressWarnings("unchecked")
-    private List<Map<String, Object>> materials(String body) throws IOException {
+    private List<GltfMaterial> materials(String body) throws IOException {
         Path in = dir.resolve("m.wrl");
         Files.writeString(in, "#VRML V2.0 utf8\n" + body);
         Path out = dir.resolve("m.glb");
         VrmlToGltf.convert(in, out, ConvertOptions.defaults());
-        return (List<Map<String, Object>>) GlbFile.read(out).json().get("materials");
+        return GlbFile.read(out).gltf().materials();
     }
 
-    private static List<Double> numbers(Object list) {
-        return ((List<?>) list).stream().map(o -> ((Number) o).doubleValue()).toList();
+    private static List<Double> numbers(double[] values) {
+        return java.util.Arrays.stream(values).boxed().toList();
     }
 
-    @SuppressWarnings("unchecked")
-    private static List<Double> base(Map<String, Object> m) {
-        return numbers(((Map<String, Object>) m.get("pbrMetallicRoughness")).get("baseColorFactor"));
+    private static List<Double> base(GltfMaterial m) {
+        return numbers(m.baseColorFactor());
     }
 
     @Test
     void anExitSignIsBlackAndSelfLitRed() throws IOException {
-        List<Map<String, Object>> m = materials("""
+        List<GltfMaterial> m = materials("""
                 DEF Exit Shape { appearance Appearance { material DEF ExitRed Material {
                     diffuseColor 0 0 0 emissiveColor 1 0 0 } } geometry Box { size 0.4 0.2 0.02 } }
                 """);
         assertThat(m).hasSize(1);
-        assertThat(m.get(0).get("name")).isEqualTo("ExitRed");
+        assertThat(m.get(0).name()).isEqualTo("ExitRed");
         assertThat(base(m.get(0))).containsExactly(0.0, 0.0, 0.0, 1.0);
-        assertThat(numbers(m.get(0).get("emissiveFactor"))).containsExactly(1.0, 0.0, 0.0);
+        assertThat(numbers(m.get(0).emissiveFactor())).containsExactly(1.0, 0.0, 0.0);
     }
 
     @Test
     void emissiveIsKeptBesideAnotherDiffuseColourAndATexture() throws IOException {
-        List<Map<String, Object>> m = materials("""
+        List<GltfMaterial> m = materials("""
                 Shape { appearance Appearance { material Material { diffuseColor 0 0 1 emissiveColor 0.5 0.25 0 } }
                   geometry Box {} }
                 Shape { appearance Appearance { material Material { diffuseColor 0.2 0.2 0.2 emissiveColor 0 1 0 }
@@ -60,9 +58,9 @@ class VrmlEmissiveTest {
                 Shape { appearance Appearance { material Material { diffuseColor 0.3 0.3 0.3 } } geometry Box {} }
                 """);
         assertThat(base(m.get(0))).containsExactly(0.0, 0.0, 1.0, 1.0);
-        assertThat(numbers(m.get(0).get("emissiveFactor"))).containsExactly(0.5, 0.25, 0.0);
-        assertThat(numbers(m.get(1).get("emissiveFactor"))).containsExactly(0.0, 1.0, 0.0);
-        assertThat(m.get(2)).doesNotContainKey("emissiveFactor"); // black emission is glTF's default
+        assertThat(numbers(m.get(0).emissiveFactor())).containsExactly(0.5, 0.25, 0.0);
+        assertThat(numbers(m.get(1).emissiveFactor())).containsExactly(0.0, 1.0, 0.0);
+        assertThat(m.get(2).emissiveFactor()).isNull(); // black emission is glTF's default
     }
 
     @Test
@@ -72,10 +70,9 @@ class VrmlEmissiveTest {
                 + "  diffuseColor 1.5 -0.5 0.5 emissiveColor 2 -1 0.5 } } geometry Box {} }\n");
         Path out = dir.resolve("c.glb");
         ConversionReport r = VrmlToGltf.convert(in, out, ConvertOptions.defaults());
-        @SuppressWarnings("unchecked")
-        Map<String, Object> m = ((List<Map<String, Object>>) GlbFile.read(out).json().get("materials")).get(0);
+        GltfMaterial m = GlbFile.read(out).gltf().materials().get(0);
         assertThat(base(m)).containsExactly(1.0, 0.0, 0.5, 1.0);
-        assertThat(numbers(m.get("emissiveFactor"))).containsExactly(1.0, 0.0, 0.5);
+        assertThat(numbers(m.emissiveFactor())).containsExactly(1.0, 0.0, 0.5);
         assertThat(r.warnings()).extracting(VrmlWarning::toString).contains(in + ":2:42: Material.diffuseColor 1.5 "
                 + "-0.5 0.5: colour components outside 0..1 are clamped (further ones too, without a warning)");
     }

@@ -8,9 +8,9 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Map;
 import javax.imageio.ImageIO;
 import org.indoorar.gltf.GlbFile;
+import org.indoorar.gltf.model.GltfImage;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -71,9 +71,9 @@ class VrmlLocalFilesTest {
         return VrmlToGltf.convert(in, scene.resolve("main.glb"), options);
     }
 
-    private Object images() throws IOException {
-        Map<String, Object> json = GlbFile.read(scene.resolve("main.glb")).json();
-        return json.get("images");
+    /** The media types of the images embedded in the converted .glb. */
+    private List<String> images() throws IOException {
+        return GlbFile.read(scene.resolve("main.glb")).gltf().images().stream().map(GltfImage::mimeType).toList();
     }
 
     private void assertNothingOfTheSecret(ConversionReport r) throws IOException {
@@ -87,7 +87,7 @@ class VrmlLocalFilesTest {
         for (String url : List.of(secretPng.toString(), "../../elsewhere/secret.png", "file://" + secretPng,
                 "file:" + secretPng, "file://localhost" + secretPng, "sub/../../../elsewhere/secret.png")) {
             ConversionReport r = convert(textured(url), ConvertOptions.defaults());
-            assertThat(images()).as(url).isNull();
+            assertThat(images()).as(url).isEmpty();
             assertNothingOfTheSecret(r);
             assertThat(r.warnings()).extracting(VrmlWarning::message).as(url)
                     .contains("ImageTexture \"" + url + "\": outside the scene's folder and the allowed roots, not read");
@@ -104,7 +104,7 @@ class VrmlLocalFilesTest {
             org.junit.jupiter.api.Assumptions.abort("no symbolic links here: " + e);
         }
         ConversionReport r = convert(textured("link.png"), ConvertOptions.defaults());
-        assertThat(images()).isNull();
+        assertThat(images()).isEmpty();
         assertNothingOfTheSecret(r);
         assertThat(r.warnings()).extracting(VrmlWarning::message)
                 .contains("ImageTexture \"link.png\": outside the scene's folder and the allowed roots, not read");
@@ -131,7 +131,7 @@ class VrmlLocalFilesTest {
                 + "Shape { appearance Appearance { texture ImageTexture { url \"./tex/../tex/wall.png\" } } "
                 + "geometry Box {} }\n", ConvertOptions.defaults());
         assertThat(r.triangles()).isEqualTo(24);
-        assertThat(images()).asString().contains("image/png");
+        assertThat(images()).contains("image/png");
         assertThat(r.warnings()).extracting(VrmlWarning::message).noneMatch(m -> m.contains("not read"));
     }
 
@@ -139,7 +139,7 @@ class VrmlLocalFilesTest {
     void anAllowedRootMayBeRead() throws IOException {
         ConversionReport r = convert(textured(secretPng.toString()), ConvertOptions.defaults()
                 .withAllowedRoots(List.of(outside)));
-        assertThat(images()).asString().contains("image/png");
+        assertThat(images()).contains("image/png");
         assertThat(r.warnings()).isEmpty();
         Files.writeString(outside.resolve("part.wrl"), "#VRML V2.0 utf8\nShape { geometry Box {} }\n");
         ConversionReport inl = convert("#VRML V2.0 utf8\nInline { url \"../../elsewhere/part.wrl\" }\n",
