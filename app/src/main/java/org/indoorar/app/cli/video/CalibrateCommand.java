@@ -21,7 +21,6 @@ import org.indoorar.tracking.camera.CharucoCalibrator;
 import org.indoorar.tracking.camera.IntrinsicsFiles;
 import org.indoorar.tracking.video.CameraSource;
 import org.indoorar.tracking.video.ImageFolderSource;
-import org.indoorar.tracking.video.VideoException;
 import org.opencv.core.Mat;
 import org.opencv.imgcodecs.Imgcodecs;
 import picocli.CommandLine.ArgGroup;
@@ -133,12 +132,7 @@ public final class CalibrateCommand implements Callable<Integer> {
 
     /** The board's photos in the folder. */
     private static List<Path> images(Path dir) {
-        List<Path> files;
-        try {
-            files = ImageFolderSource.listImages(dir);
-        } catch (VideoException e) {
-            throw new UserError(e.getMessage());
-        }
+        List<Path> files = ImageFolderSource.listImages(dir);
         if (files.isEmpty()) {
             throw new UserError(dir + ": no images (png, jpg, bmp, tif) in the folder");
         }
@@ -180,7 +174,7 @@ public final class CalibrateCommand implements Callable<Integer> {
             err.printf(Locale.ROOT, "camera %d: %dx%d at %.1f fps; show the board from many angles and distances%n",
                     input.cameraIndex, cam.width(), cam.height(), cam.fps());
             cal.collect(cam, views, intervalMs, err::println);
-        } catch (VideoException | IllegalArgumentException e) {
+        } catch (IllegalArgumentException e) {
             throw new UserError(e.getMessage(), e);
         }
         if (Files.exists(out) && !Files.isRegularFile(out)) {
