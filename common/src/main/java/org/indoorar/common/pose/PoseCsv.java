@@ -2,6 +2,10 @@ package org.indoorar.common.pose;
 
 import org.indoorar.common.error.InputException;
 import java.io.BufferedReader;
+import java.io.InputStreamReader;
+import java.nio.charset.CharacterCodingException;
+import java.nio.charset.CharsetDecoder;
+import java.nio.charset.CodingErrorAction;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -13,6 +17,7 @@ import java.util.Locale;
 import org.indoorar.common.geom.Pose;
 import org.indoorar.common.geom.Quat;
 import org.indoorar.common.geom.Vec3;
+import org.indoorar.common.io.BoundedInput;
 
 /**
  * The pose CSV of DESIGN.md, one row per frame under the header {@value #HEADER}.
@@ -74,11 +79,27 @@ public final class PoseCsv {
         }
     }
 
-    /** Reads a whole pose CSV. */
+    /**
+     * The most a pose CSV may hold, bytes: 256 MiB (an hour at 30 frames a second is about 10 MB).
+     * Reading stops there, so an endless input (a pipe, /dev/zero) is an error, not a full memory.
+     */
+    public static final long MAX_BYTES = 256L << 20;
+
+    /** Reads a whole pose CSV (at most {@link #MAX_BYTES}). */
     public static List<TrackedPose> read(Path file) {
+        return read(file, MAX_BYTES);
+    }
+
+    /** Reads a whole pose CSV of at most {@code limit} bytes. */
+    static List<TrackedPose> read(Path file, long limit) {
         List<TrackedPose> out = new ArrayList<>();
-        try (BufferedReader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
+        int lineNo = 0;
+        CharsetDecoder utf8 = StandardCharsets.UTF_8.newDecoder()
+                .onMalformedInput(CodingErrorAction.REPORT).onUnmappableCharacter(CodingErrorAction.REPORT);
+        try (BufferedReader r = new BufferedReader(new InputStreamReader(
+                BoundedInput.open(file, limit, "a pose CSV"), utf8))) {
             String header = r.readLine();
+            lineNo = 1;
             if (header == null) {
                 throw new InputException(file, 0, 0, "empty file: a pose CSV starts with the header " + HEADER);
             }
@@ -89,7 +110,6 @@ public final class PoseCsv {
                 throw new InputException(file, 1, 1, "the header must be \"" + HEADER + "\", it is \"" + header + "\"");
             }
             String line;
-            int lineNo = 1;
             TrackedPose previous = null;
             while ((line = r.readLine()) != null) {
                 lineNo++;
@@ -110,6 +130,8 @@ public final class PoseCsv {
             }
         } catch (NoSuchFileException e) {
             throw new InputException(file, 0, 0, "no such file");
+        } catch (CharacterCodingException e) {
+            throw new InputException(file, lineNo + 1, 0, "not UTF-8 text", e);
         } catch (IOException e) {
             throw new InputException(file, 0, 0, "cannot be read: " + e.getMessage(), e);
         }

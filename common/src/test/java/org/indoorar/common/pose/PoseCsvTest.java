@@ -130,4 +130,25 @@ class PoseCsvTest {
         assertThatThrownBy(() -> PoseCsv.read(f)).isInstanceOf(InputException.class)
                 .hasMessageContaining("err.csv:1:1: the header must be");
     }
+
+    /** An endless input (a pipe, /dev/zero) ended in an OutOfMemoryError; it stops at the stated limit. */
+    @Test
+    void aPoseCsvHasASizeLimit() throws Exception {
+        Path f = dir.resolve("big.csv");
+        StringBuilder sb = new StringBuilder(PoseCsv.HEADER).append('\n');
+        for (int i = 0; i < 100; i++) {
+            sb.append(i).append(',').append(i * 33).append(",0,,,,,,,,\n");
+        }
+        Files.writeString(f, sb);
+        assertThat(PoseCsv.read(f, 1 << 20)).hasSize(100);
+        assertThatThrownBy(() -> PoseCsv.read(f, 1000)).isInstanceOf(InputException.class)
+                .hasMessageContaining("big.csv: is ").hasMessageContaining("a pose CSV may be at most");
+        Path zero = Path.of("/dev/zero");
+        if (Files.isReadable(zero)) {
+            assertThatThrownBy(() -> PoseCsv.read(zero, 1 << 16)).isInstanceOf(InputException.class)
+                    .hasMessageContaining("/dev/zero: holds more than 64 KiB");
+        }
+        Files.write(f, (PoseCsv.HEADER + "\n0,0,0,,,,,,,,\n\u00ff\n").getBytes(java.nio.charset.StandardCharsets.ISO_8859_1));
+        assertThatThrownBy(() -> PoseCsv.read(f)).isInstanceOf(InputException.class).hasMessageContaining("not UTF-8");
+    }
 }

@@ -54,8 +54,6 @@ public final class TrackLayers {
 
     /** The GeoPackage table name. */
     public static final String TABLE = "track";
-    /** The largest pose CSV read as a track, bytes: 256 MiB. */
-    public static final long MAX_CSV_BYTES = 256L << 20;
 
     private static final JsonFactory JSON = new JsonFactory();
 
@@ -92,11 +90,7 @@ public final class TrackLayers {
                 throw new GisDataException(file, Files.exists(file) ? "not a regular file: a pose CSV is read from a file"
                         : "no such file");
             }
-            if (Files.size(file) > MAX_CSV_BYTES) {
-                throw new GisDataException(file, "larger than " + (MAX_CSV_BYTES >> 20) + " MiB, the limit for a pose CSV"
-                        + " (an hour at 30 frames a second is about 10 MB)");
-            }
-            return PoseCsv.read(file);
+            return PoseCsv.read(file); // the one codec, with its own size limit (PoseCsv.MAX_BYTES)
         } else {
             throw new GisDataException(file, "a track is read from .gpkg, .geojson or a pose .csv");
         }
