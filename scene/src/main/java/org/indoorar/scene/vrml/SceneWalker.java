@@ -152,6 +152,7 @@ final class SceneWalker {
         if (urls.isEmpty()) {
             return; // an empty Inline is legal and draws nothing
         }
+        int refused = 0;
         for (String url : urls) {
             LocalFiles.Target target = files.resolve(url, n.pos().file(), true);
             switch (target.kind()) {
@@ -161,6 +162,7 @@ final class SceneWalker {
                 }
                 case REFUSED -> {
                     warnings.add(n.pos(), LocalFiles.refused("Inline", url));
+                    refused++;
                     continue;
                 }
                 case MISSING -> {
@@ -198,7 +200,9 @@ final class SceneWalker {
             }
             return;
         }
-        warnings.add(n.pos(), "Inline: none of " + urls + " is a readable local file");
+        if (refused < urls.size()) { // a refused URL has had its warning
+            warnings.add(n.pos(), "Inline: none of " + urls + " is a readable local file");
+        }
     }
 
     private String cycleText(Path p) {

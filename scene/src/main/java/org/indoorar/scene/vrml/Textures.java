@@ -61,10 +61,12 @@ final class Textures {
     private Texture imageTexture(VrmlNode tn) throws IOException, VrmlException {
         boolean rs = tn.bool("repeatS", true);
         boolean rt = tn.bool("repeatT", true);
+        int refused = 0;
         for (String url : tn.strings("url")) {
             LocalFiles.Target target = files.resolve(url, tn.pos().file(), false);
             if (target.kind() == LocalFiles.Kind.REFUSED) {
                 warnings.add(tn.pos(), LocalFiles.refused("ImageTexture", url));
+                refused++;
                 continue;
             }
             if (target.kind() != LocalFiles.Kind.LOCAL) {
@@ -78,8 +80,10 @@ final class Textures {
             }
             return image(tn, url, bytes, rs, rt);
         }
-        warnings.add(tn.pos(), "ImageTexture: none of " + tn.strings("url")
-                + " is a readable local file; drawn untextured");
+        if (refused < tn.strings("url").size()) { // a refused URL has had its warning
+            warnings.add(tn.pos(), "ImageTexture: none of " + tn.strings("url")
+                    + " is a readable local file; drawn untextured");
+        }
         return null;
     }
 

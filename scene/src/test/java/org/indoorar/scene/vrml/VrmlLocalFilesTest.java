@@ -90,7 +90,7 @@ class VrmlLocalFilesTest {
             assertThat(images()).as(url).isEmpty();
             assertNothingOfTheSecret(r);
             assertThat(r.warnings()).extracting(VrmlWarning::message).as(url)
-                    .contains("ImageTexture \"" + url + "\": outside the scene's folder and the allowed roots, not read");
+                    .containsExactly("ImageTexture \"" + url + "\": outside the scene's folder and the allowed roots, not read");
             assertThat(r.triangles()).isEqualTo(12); // the box is still drawn, untextured
         }
     }
@@ -116,8 +116,9 @@ class VrmlLocalFilesTest {
             ConversionReport r = convert("#VRML V2.0 utf8\nInline { url \"" + url + "\" }\nShape { geometry Box {} }\n",
                     ConvertOptions.defaults());
             assertNothingOfTheSecret(r);
+            // one warning: the refusal (a second "none of [..] is a readable local file" said it again)
             assertThat(r.warnings()).extracting(VrmlWarning::message).as(url)
-                    .contains("Inline \"" + url + "\": outside the scene's folder and the allowed roots, not read");
+                    .containsExactly("Inline \"" + url + "\": outside the scene's folder and the allowed roots, not read");
             assertThat(r.triangles()).isEqualTo(12);
         }
     }
