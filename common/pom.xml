@@ -19,7 +19,11 @@
     <plugins>
       <!-- the test helpers (shared real data) are a test jar that every module's tests use -->
       <plugin><groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId>
-        <executions><execution><goals><goal>test-jar</goal></goals></execution></executions>
+        <executions><execution><goals><goal>test-jar</goal></goals>
+          <!-- made (empty) even when the tests are skipped (maven.test.skip, as the launcher builds
+               the tools), so that the modules that use it in their tests still resolve -->
+          <configuration><skip>false</skip></configuration>
+        </execution></executions>
       </plugin>
     </plugins>
   </build>
