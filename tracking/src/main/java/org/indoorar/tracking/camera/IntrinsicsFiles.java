@@ -44,6 +44,11 @@ public final class IntrinsicsFiles {
      */
     public static final double MAX_DISTORTION = 1e4;
 
+    /** The narrowest field of view read, degrees (a long telephoto lens is about 2 degrees). */
+    public static final double MIN_FOV_DEG = 0.1;
+    /** The widest field of view a pinhole model can hold, degrees (a fisheye's 180 is past it). */
+    public static final double MAX_FOV_DEG = 179;
+
     private IntrinsicsFiles() {
     }
 
@@ -153,10 +158,43 @@ public final class IntrinsicsFiles {
         }
         int w = sizeValue(file, nodes, "image_width", defW);
         int h = sizeValue(file, nodes, "image_height", defH);
+        requirePlausibleCamera(file, k, w, h);
         try {
             return new CameraIntrinsics(w, h, d[0], d[4], d[2], d[5], dist);
         } catch (IllegalArgumentException e) {
             throw new InputException(file, k.line(), k.column(), e.getMessage(), e);
+        }
+    }
+
+    /**
+     * Throws, naming the value's place, for a camera no lens makes: a field of view outside
+     * {@link #MIN_FOV_DEG} to {@link #MAX_FOV_DEG} degrees (fx = 1e300 or 1e-300 tracked nothing,
+     * with exit 0), or a principal point more than an image width or height outside the image.
+     */
+    private static void requirePlausibleCamera(Path file, Matrix k, int w, int h) {
+        double[] d = k.data();
+        String[] names = {"fx", "fy"};
+        int[] at = {0, 4};
+        int[] size = {w, h};
+        for (int i = 0; i < 2; i++) {
+            double f = d[at[i]];
+            double fov = f > 0 ? Math.toDegrees(2 * Math.atan(size[i] / (2 * f))) : Double.NaN;
+            if (!(fov >= MIN_FOV_DEG && fov <= MAX_FOV_DEG)) {
+                throw new InputException(file, k.lines()[at[i]], k.columns()[at[i]], String.format(Locale.ROOT,
+                        "camera_matrix %s is %s: with the image %d px %s that is a field of view of %s; a camera's "
+                        + "is %.1f to %.0f degrees", names[i], d[at[i]], size[i], i == 0 ? "wide" : "high",
+                        Double.isNaN(fov) ? "none" : String.format(Locale.ROOT, "%.4g degrees", fov),
+                        MIN_FOV_DEG, MAX_FOV_DEG));
+            }
+        }
+        int[] c = {2, 5};
+        for (int i = 0; i < 2; i++) {
+            double v = d[c[i]];
+            if (v < -size[i] || v > 2.0 * size[i]) {
+                throw new InputException(file, k.lines()[c[i]], k.columns()[c[i]], String.format(Locale.ROOT,
+                        "camera_matrix %s is %s: the principal point is more than the image's %s (%d px) outside it",
+                        i == 0 ? "cx" : "cy", v, i == 0 ? "width" : "height", size[i]));
+            }
         }
     }
 

@@ -207,4 +207,20 @@ class IntrinsicsFilesLimitsTest {
         Files.write(f, yaml("0., 0., 0., 0., 0.").replace("---", "# caf\u00e9").getBytes(StandardCharsets.ISO_8859_1));
         assertThat(refused(f).getMessage()).contains("latin1.yml:2:6: ").contains("not UTF-8 text");
     }
+
+    /** fx = 1e300 (or 1e-300) was read, and tracking then found nothing with exit 0. */
+    @Test
+    void aCameraNoLensMakesIsRefusedAtItsValue() throws Exception {
+        Path f = dir.resolve("camera.yml");
+        for (String[] bad : new String[][] {{"554.25, 0., 319.5", "1e300, 0., 319.5", "fx is 1.0E300"},
+                {"554.25, 0., 319.5", "1e-300, 0., 319.5", "fx is 1.0E-300"},
+                {"554.25, 239.5", "0.01, 239.5", "fy is 0.01"},
+                {"319.5, 0., 554.25", "5000, 0., 554.25", "cx is 5000.0"}}) {
+            Files.writeString(f, yaml("0, 0, 0, 0, 0").replace(bad[0], bad[1]), StandardCharsets.UTF_8);
+            assertThatThrownBy(() -> IntrinsicsFiles.read(f)).as(bad[1]).isInstanceOf(InputException.class)
+                    .hasMessageContaining("camera.yml:9:").hasMessageContaining("camera_matrix " + bad[2]);
+        }
+        Files.writeString(f, yaml("0, 0, 0, 0, 0"), StandardCharsets.UTF_8);
+        assertThat(IntrinsicsFiles.read(f).fx()).isEqualTo(554.25); // a real camera still reads
+    }
 }
