@@ -62,7 +62,7 @@ public final class SiteLayers {
 
     /** Buildings from a footprint layer, in {@code site}. Issues are appended to {@code issues}. */
     public static List<Building> buildings(FeatureLayer layer, Crs site, BuildingOptions options, List<LayerIssue> issues) {
-        FeatureLayer l = layer.transformedTo(site);
+        FeatureLayer l = onTheEarth(layer, issues).transformedTo(site);
         List<Building> out = new ArrayList<>(l.features().size());
         for (Feature f : l.features()) {
             Geometry g = f.geometry();
@@ -138,7 +138,7 @@ public final class SiteLayers {
 
     /** Ground polygons from a blocks or pedestrian-area layer, in {@code site}. */
     public static List<Block> blocks(FeatureLayer layer, Crs site, List<LayerIssue> issues) {
-        FeatureLayer l = layer.transformedTo(site);
+        FeatureLayer l = onTheEarth(layer, issues).transformedTo(site);
         List<Block> out = new ArrayList<>();
         for (Feature f : l.features()) {
             if (!(f.geometry() instanceof Polygonal) || f.geometry().isEmpty()) {
@@ -159,7 +159,7 @@ public final class SiteLayers {
 
     /** Point objects (attributes {@code kind}, {@code model}, {@code heading}, {@code scale}, {@code base}), in {@code site}. */
     public static List<PointObject> pointObjects(FeatureLayer layer, Crs site, List<LayerIssue> issues) {
-        FeatureLayer l = layer.transformedTo(site);
+        FeatureLayer l = onTheEarth(layer, issues).transformedTo(site);
         List<PointObject> out = new ArrayList<>();
         for (Feature f : l.features()) {
             if (!(f.geometry() instanceof Point p) || p.isEmpty()) {
@@ -189,6 +189,38 @@ public final class SiteLayers {
                     p.getX(), p.getY(), z, heading == null ? 0 : heading, scale == null ? 1 : scale));
         }
         return out;
+    }
+
+    /**
+     * The layer without the features whose longitude or latitude (a layer in WGS 84, as GeoJSON is)
+     * lies outside -180..180 or -90..90: a projection turns them into coordinates that look real
+     * and mean nothing. Each is left out with a LEFT_OUT issue.
+     */
+    private static FeatureLayer onTheEarth(FeatureLayer layer, List<LayerIssue> issues) {
+        if (!Crs.WGS84.equals(layer.crs())) {
+            return layer;
+        }
+        List<Feature> kept = new ArrayList<>(layer.features().size());
+        for (Feature f : layer.features()) {
+            Coordinate bad = null;
+            if (f.geometry() != null) {
+                for (Coordinate c : f.geometry().getCoordinates()) {
+                    if (!(Math.abs(c.x) <= 180) || !(Math.abs(c.y) <= 90)) {
+                        bad = c;
+                        break;
+                    }
+                }
+            }
+            if (bad == null) {
+                kept.add(f);
+            } else {
+                issues.add(new LayerIssue(layer.source(), layer.name(), f.id(), LayerIssue.Severity.LEFT_OUT,
+                        String.format(Locale.ROOT, "longitude %s, latitude %s is not on the Earth (WGS 84 longitude "
+                                + "-180 to 180, latitude -90 to 90)", bad.x, bad.y)));
+            }
+        }
+        return kept.size() == layer.features().size() ? layer
+                : new FeatureLayer(layer.source(), layer.name(), layer.crs(), layer.attributeNames(), kept, layer.issues());
     }
 
     /**

@@ -166,6 +166,28 @@ class HostileLayersTest {
         assertThat(CommandPipeline.run(List.of(l))).isEqualTo(7);
     }
 
+    /** Latitude 91 was projected into coordinates that looked real (Proj4J does not refuse it). */
+    @Test
+    void longitudesAndLatitudesOffTheEarthAreLeftOutNamingTheFeature() throws Exception {
+        Path f = dir.resolve("wgs84.geojson");
+        String near = "[[[-73.579,45.497],[-73.578,45.497],[-73.578,45.498],[-73.579,45.498],[-73.579,45.497]]]";
+        String north = "[[[-73.579,91],[-73.578,91],[-73.578,91.001],[-73.579,91],[-73.579,91]]]";
+        String east = "[[[181,45.497],[181.001,45.497],[181.001,45.498],[181,45.497]]]";
+        Files.writeString(f, "{\"type\": \"FeatureCollection\", \"name\": \"buildings\", \"features\": [\n"
+                + feature("hall", "{\"height\": 50}", near) + ",\n" + feature("north", "{\"height\": 5}", north) + ",\n"
+                + feature("east", "{\"height\": 5}", east) + "\n]}\n");
+        FeatureLayer l = GeoJsonLayers.read(f);
+        assertThat(l.crs()).isEqualTo(Crs.WGS84);
+        List<LayerIssue> issues = new ArrayList<>();
+        List<Building> b = SiteLayers.buildings(l, Crs.MTM8, BuildingOptions.DEFAULTS, issues);
+        assertThat(b).extracting(Building::id).containsExactly("hall");
+        assertThat(issues).extracting(LayerIssue::toString).containsExactly(
+                "wgs84.geojson: layer 'buildings', feature 'north': longitude -73.579, latitude 91.0 is not on the Earth "
+                        + "(WGS 84 longitude -180 to 180, latitude -90 to 90) [left out]",
+                "wgs84.geojson: layer 'buildings', feature 'east': longitude 181.0, latitude 45.497 is not on the Earth "
+                        + "(WGS 84 longitude -180 to 180, latitude -90 to 90) [left out]");
+    }
+
     @Test
     void absurdPointObjectsFallBack() throws Exception {
         Path f = dir.resolve("points.geojson");
