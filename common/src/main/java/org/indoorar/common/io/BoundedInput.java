@@ -138,8 +138,21 @@ public final class BoundedInput {
         }
     }
 
-    private static InputException tooLarge(Path file, long limit, String what) {
-        return new InputException(file, String.format(Locale.ROOT, "holds more than %s (%,d bytes), the most %s may be",
+    /**
+     * The limit was reached while reading: what {@link #readAllBytes} and the streams of
+     * {@link #open} throw past it. A streaming parser's caller can catch this one to word the
+     * message its own way, apart from the parser's other errors.
+     */
+    public static final class LimitReached extends InputException {
+        private static final long serialVersionUID = 1L;
+
+        LimitReached(Path file, String problem) {
+            super(file, problem);
+        }
+    }
+
+    private static LimitReached tooLarge(Path file, long limit, String what) {
+        return new LimitReached(file, String.format(Locale.ROOT, "holds more than %s (%,d bytes), the most %s may be",
                 human(limit), limit, what) + ": is it the right file?");
     }
 

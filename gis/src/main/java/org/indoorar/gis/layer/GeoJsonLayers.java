@@ -11,7 +11,6 @@ import com.fasterxml.jackson.core.exc.StreamConstraintsException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.CharConversionException;
-import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
@@ -23,6 +22,7 @@ import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
+import org.indoorar.common.io.BoundedInput;
 import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.crs.CrsTransform;
@@ -79,13 +79,14 @@ public final class GeoJsonLayers {
         if (Files.isRegularFile(file) && Files.size(file) > maxBytes) {
             throw new GisDataException(file, tooLarge(maxBytes) + " (the file has " + Files.size(file) + " bytes)");
         }
-        InputStream in;
+        InputStream bounded;
         try {
-            in = Files.newInputStream(file);
+            // an endless stream (a FIFO, a device) ends at the limit
+            bounded = BoundedInput.open(file, maxBytes, "a GeoJSON file");
         } catch (NoSuchFileException e) {
             throw new GisDataException(file, "no such file");
         }
-        try (BoundedInput bounded = new BoundedInput(in, maxBytes); JsonParser p = parser(file, bounded)) {
+        try (bounded; JsonParser p = parser(file, bounded)) {
             p.setCodec(MAPPER);
             try {
                 return parse(p, file, budget);
@@ -226,58 +227,6 @@ public final class GeoJsonLayers {
             var n = m.createObjectNode();
             members.forEach(n::set);
             return n;
-        }
-    }
-
-    /** Reads no more than a limit, then fails, so an endless stream (a FIFO, a device) ends. */
-    private static final class BoundedInput extends FilterInputStream {
-        /** The limit was reached; never leaves this class's reader. */
-        static final class LimitReached extends IOException {
-            private static final long serialVersionUID = 1L;
-
-            LimitReached(long limit) {
-                super("more than " + limit + " bytes");
-            }
-        }
-
-        private final long limit;
-        private long count;
-
-        BoundedInput(InputStream in, long limit) {
-            super(in);
-            this.limit = limit;
-        }
-
-        @Override
-        public int read() throws IOException {
-            int b = super.read();
-            if (b >= 0) {
-                counted(1);
-            }
-            return b;
-        }
-
-        @Override
-        public int read(byte[] b, int off, int len) throws IOException {
-            int n = super.read(b, off, (int) Math.min(len, limit - count + 1));
-            if (n > 0) {
-                counted(n);
-            }
-            return n;
-        }
-
-        @Override
-        public long skip(long n) throws IOException {
-            long k = super.skip(Math.min(n, limit - count + 1));
-            counted(k);
-            return k;
-        }
-
-        private void counted(long n) throws LimitReached {
-            count += n;
-            if (count > limit) {
-                throw new LimitReached(limit);
-            }
         }
     }
 
