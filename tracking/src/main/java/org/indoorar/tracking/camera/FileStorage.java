@@ -2,11 +2,6 @@ package org.indoorar.tracking.camera;
 
 import java.io.IOException;
 import java.io.InputStream;
-import java.nio.ByteBuffer;
-import java.nio.CharBuffer;
-import java.nio.charset.CharsetDecoder;
-import java.nio.charset.CoderResult;
-import java.nio.charset.CodingErrorAction;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
@@ -14,6 +9,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.Set;
 import org.indoorar.common.error.InputException;
+import org.indoorar.common.io.BoundedInput;
 
 /**
  * What the FileStorage readers ({@link FileStorageYamlReader}, {@link FileStorageXmlReader}) share:
@@ -88,29 +84,11 @@ final class FileStorage {
             throw new InputException(file, 0, 0, "more than 1 MB (" + MAX_BYTES + " bytes): camera intrinsics"
                     + " files are a few KB, so this is not one");
         }
-        CharsetDecoder utf8 = StandardCharsets.UTF_8.newDecoder().onMalformedInput(CodingErrorAction.REPORT)
-                .onUnmappableCharacter(CodingErrorAction.REPORT);
-        ByteBuffer in = ByteBuffer.wrap(bytes);
-        CharBuffer out = CharBuffer.allocate(bytes.length);
-        CoderResult r = utf8.decode(in, out, true);
-        if (!r.isError()) {
-            r = utf8.flush(out);
+        try {
+            return BoundedInput.decode(file, bytes, 0, StandardCharsets.UTF_8);
+        } catch (InputException e) {
+            throw new InputException(file, e.line(), e.column(), "not UTF-8 text (camera intrinsics files are)", e);
         }
-        out.flip();
-        if (r.isError()) {
-            int line = 1;
-            int column = 1;
-            for (int k = 0; k < out.limit(); k++) {
-                if (out.get(k) == '\n') {
-                    line++;
-                    column = 1;
-                } else {
-                    column++;
-                }
-            }
-            throw new InputException(file, line, column, "not UTF-8 text (camera intrinsics files are)");
-        }
-        return out.toString();
     }
 
     /**
