@@ -132,15 +132,15 @@ public final class BoundedInput {
         if (Files.isRegularFile(file)) {
             long size = Files.size(file);
             if (size > limit) {
-                throw new InputException(file, String.format(Locale.ROOT, "is %s (%,d bytes); %s may be at most %s",
+                throw new LimitReached(file, String.format(Locale.ROOT, "is %s (%,d bytes); %s may be at most %s",
                         human(size), size, what, human(limit)) + ": is it the right file?");
             }
         }
     }
 
     /**
-     * The limit was reached while reading: what {@link #readAllBytes} and the streams of
-     * {@link #open} throw past it. A streaming parser's caller can catch this one to word the
+     * The limit was reached: what {@link #readAllBytes} and {@link #open} throw for a regular file
+     * larger than it, and what their reading throws past it (a pipe, a device). A streaming parser's caller can catch this one to word the
      * message its own way, apart from the parser's other errors.
      */
     public static final class LimitReached extends InputException {

@@ -1,15 +1,14 @@
 package org.indoorar.scene.vrml.parse;
 
 import java.io.IOException;
-import java.io.InputStream;
 import java.nio.ByteBuffer;
 import java.nio.CharBuffer;
 import java.nio.charset.CharsetDecoder;
 import java.nio.charset.CoderResult;
 import java.nio.charset.CodingErrorAction;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
+import org.indoorar.common.io.BoundedInput;
 import org.indoorar.scene.vrml.VrmlException;
 import org.indoorar.scene.vrml.VrmlLimits;
 
@@ -50,13 +49,10 @@ public final class SourceText {
      * device) is refused after reading one byte past the limit, never read to its end.
      */
     public static byte[] readAtMost(Path file, long maxBytes) throws IOException {
-        try (InputStream in = Files.newInputStream(file)) {
-            int cap = (int) Math.min(Integer.MAX_VALUE - 16, maxBytes + 1);
-            byte[] bytes = in.readNBytes(cap);
-            if (bytes.length > maxBytes) {
-                throw new VrmlException(file, "larger than " + VrmlLimits.count(maxBytes) + " bytes, the limit of a file");
-            }
-            return bytes;
+        try {
+            return BoundedInput.readAllBytes(file, Math.min(BoundedInput.MAX_LIMIT, maxBytes), "a VRML file");
+        } catch (BoundedInput.LimitReached e) {
+            throw new VrmlException(file, "larger than " + VrmlLimits.count(maxBytes) + " bytes, the limit of a file");
         }
     }
 }
