@@ -18,6 +18,8 @@
     <module>tracking</module>
     <module>scene</module>
     <module>gis</module>
+    <module>markers</module>
+    <module>data</module>
     <module>app</module>
   </modules>
 

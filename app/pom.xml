@@ -16,6 +16,8 @@
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-tracking</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-scene</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-gis</artifactId></dependency>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-markers</artifactId></dependency>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-data</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>jul-to-slf4j</artifactId></dependency>

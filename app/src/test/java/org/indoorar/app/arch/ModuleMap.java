@@ -20,18 +20,22 @@ import java.util.List;
  *   tracking config, common
  *   scene    config, gltf, common
  *   gis      gltf, common
+ *   markers  tracking, config, gis, common (a printed marker's cells come from the tracker's dictionary)
+ *   data     common
  *   app      every module; nothing uses app (it is the only module that wires the others)
  * </pre>
  * and what each module never imports from the libraries: tracking no jME (nor LWJGL, its
  * backend), no AWT at all (it does not use java.awt, not even java.awt.image: its images are
  * OpenCV's) and no Swing; scene no OpenCV and no Swing (java.awt.image for captured frames is
- * allowed); gis no jME and no Swing (Java2D drawing for maps is allowed); no module but app uses
+ * allowed); gis no jME and no Swing (Java2D drawing for maps is allowed); markers no jME and no
+ * Swing; data no jME, no OpenCV, no AWT and no Swing (it is the database, usable on a server); no module but app uses
  * Swing. Only the application's {@code Main} may end the JVM.
  */
 final class ModuleMap {
 
     /** Our modules, in the order of the map. */
-    static final List<String> MODULES = List.of("common", "config", "gltf", "tracking", "scene", "gis", "app");
+    static final List<String> MODULES = List.of("common", "config", "gltf", "tracking", "scene", "gis", "markers", "data",
+            "app");
 
     private static final String[] JME = {"com.jme3..", "org.lwjgl.."};
     private static final String SWING = "javax.swing..";
@@ -42,7 +46,8 @@ final class ModuleMap {
     /** Every rule, each with a description that says what it forbids. */
     static List<ArchRule> rules(String root) {
         return List.of(dependencies(root), everyClassInAModule(root), trackingLibraries(root),
-                sceneLibraries(root), gisLibraries(root), onlyAppUsesSwing(root), onlyMainEndsTheJvm(root));
+                sceneLibraries(root), gisLibraries(root), markersLibraries(root), dataLibraries(root), onlyAppUsesSwing(root),
+                onlyMainEndsTheJvm(root));
     }
 
     /** Which module may use which: the arrows of the map. */
@@ -58,10 +63,12 @@ final class ModuleMap {
                 .whereLayer("tracking").mayOnlyAccessLayers("config", "common")
                 .whereLayer("scene").mayOnlyAccessLayers("config", "gltf", "common")
                 .whereLayer("gis").mayOnlyAccessLayers("gltf", "common")
+                .whereLayer("markers").mayOnlyAccessLayers("tracking", "config", "gis", "common")
+                .whereLayer("data").mayOnlyAccessLayers("common")
                 .whereLayer("app").mayNotBeAccessedByAnyLayer()
                 .as("modules depend only along the module map (common on nothing; config, gltf on common; "
                         + "tracking on config, common; scene on config, gltf, common; gis on gltf, common; "
-                        + "nothing on app)");
+                        + "markers on tracking, config, gis, common; data on common; nothing on app)");
     }
 
     /** A class outside every module would escape the other rules. */
@@ -87,6 +94,18 @@ final class ModuleMap {
         return noClasses().that().resideInAPackage(root + ".gis..")
                 .should().dependOnClassesThat().resideInAnyPackage(JME[0], JME[1], SWING)
                 .as("gis never uses jME or Swing (Java2D drawing is allowed)");
+    }
+
+    static ArchRule markersLibraries(String root) {
+        return noClasses().that().resideInAPackage(root + ".markers..")
+                .should().dependOnClassesThat().resideInAnyPackage(JME[0], JME[1], SWING)
+                .as("markers never uses jME or Swing");
+    }
+
+    static ArchRule dataLibraries(String root) {
+        return noClasses().that().resideInAPackage(root + ".data..")
+                .should().dependOnClassesThat().resideInAnyPackage(JME[0], JME[1], "org.opencv..", "java.awt..", SWING)
+                .as("data never uses jME, OpenCV, AWT or Swing");
     }
 
     /** The window is the application's: every other module is usable without Swing. */

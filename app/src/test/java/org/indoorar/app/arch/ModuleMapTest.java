@@ -26,6 +26,8 @@ import org.junit.jupiter.api.TestFactory;
 class ModuleMapTest {
 
     private static final String FIXTURE = "org.indoorar.app.arch.fixture";
+    /** Modules still being written: one class is enough to prove their code is imported. */
+    private static final List<String> NEW_MODULES = List.of("markers", "data");
 
     private static JavaClasses main;
     private static JavaClasses fixture;
@@ -42,7 +44,7 @@ class ModuleMapTest {
         // A rule over no classes passes: make sure each module's main code is really there.
         for (String m : ModuleMap.MODULES) {
             assertThat(main.stream().filter(c -> c.getPackageName().startsWith("org.indoorar." + m)).count())
-                    .as("classes of module " + m).isGreaterThan(5);
+                    .as("classes of module " + m).isGreaterThan(NEW_MODULES.contains(m) ? 0 : 5);
         }
         assertThat(main.stream().filter(c -> c.getPackageName().startsWith("org.indoorar.app.arch"))).isEmpty();
     }
@@ -58,17 +60,20 @@ class ModuleMapTest {
     void everyRuleReportsItsViolations() {
         Map<ArchRule, List<String>> expected = Map.of(
                 ModuleMap.dependencies(FIXTURE), List.of("common.UsesConfig", "gltf.UsesScene",
-                        "tracking.UsesGis", "scene.UsesApp"),
+                        "tracking.UsesGis", "scene.UsesApp", "data.UsesTracking"),
                 ModuleMap.everyClassInAModule(FIXTURE), List.of("elsewhere.Stray"),
                 ModuleMap.trackingLibraries(FIXTURE), List.of("tracking.ShowsASwingWindow", "tracking.UsesJme",
                         "tracking.ReadsABufferedImage"),
                 ModuleMap.sceneLibraries(FIXTURE), List.of("scene.UsesOpenCv"),
                 ModuleMap.gisLibraries(FIXTURE), List.of("gis.ShowsASwingMap"),
+                ModuleMap.markersLibraries(FIXTURE), List.of("markers.UsesJme"),
+                ModuleMap.dataLibraries(FIXTURE), List.of("data.DrawsAnImage"),
                 ModuleMap.onlyAppUsesSwing(FIXTURE), List.of("tracking.ShowsASwingWindow", "gis.ShowsASwingMap"),
                 ModuleMap.onlyMainEndsTheJvm(FIXTURE), List.of("gis.EndsTheJvm"));
         assertThat(expected).hasSize(ModuleMap.rules(FIXTURE).size());
         List<String> keepers = List.of("common.Value", "config.ReadsCommon", "tracking.DetectsWithOpenCv",
-                "scene.DrawsIntoAnImage", "gis.DrawsAMap", "app.Main", "app.ShowsTheWindow");
+                "scene.DrawsIntoAnImage", "gis.DrawsAMap", "markers.DrawsACode", "data.StoresAValue", "app.Main",
+                "app.ShowsTheWindow");
         expected.forEach((rule, offenders) -> {
             EvaluationResult result = rule.evaluate(fixture);
             assertThat(result.hasViolation()).as(rule.getDescription()).isTrue();
