@@ -14,6 +14,24 @@
   <dependencies>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-config</artifactId></dependency>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-tracking</artifactId></dependency>
+    <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-gis</artifactId></dependency>
+    <dependency><groupId>org.apache.pdfbox</groupId><artifactId>pdfbox</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><type>test-jar</type><scope>test</scope></dependency>
   </dependencies>
+
+  <build>
+    <plugins>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <configuration>
+          <systemPropertyVariables>
+            <!-- markers renders PDF pages and maps into images only, never on a screen: test it headless, as the CLI runs. -->
+            <java.awt.headless>true</java.awt.headless>
+          </systemPropertyVariables>
+        </configuration>
+      </plugin>
+    </plugins>
+  </build>
 </project>

@@ -14,6 +14,9 @@
   <!-- jME's asset configuration names audio loaders (Ogg) that are not on the class path: the
        application has no audio, so "Cannot find loader ..." says nothing a user can act on. -->
   <logger name="com.jme3.asset.AssetConfig" level="error"/>
+  <!-- PDFBox says on every sheet that it draws the standard Helvetica with a metric-compatible
+       system font (LiberationSans) when rendering PNGs; the PDF itself names Helvetica. -->
+  <logger name="org.apache.pdfbox.pdmodel.font.PDType1Font" level="error"/>
   <root level="${indoorar.log:-${INDOORAR_LOG:-warn}}">
     <appender-ref ref="STDERR"/>
   </root>
