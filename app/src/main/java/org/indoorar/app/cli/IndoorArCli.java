@@ -33,6 +33,7 @@ import picocli.CommandLine.ScopeType;
                 org.indoorar.app.cli.library.LibraryCommand.class,
                 org.indoorar.app.cli.configure.ConfigureCommand.class,
                 org.indoorar.app.cli.markers.MarkersCommand.class,
+                org.indoorar.app.cli.plan.PlanCommand.class,
                 org.indoorar.app.cli.bench.BenchCommand.class,
                 org.indoorar.app.cli.scene.ConvertCommand.class,
                 org.indoorar.app.cli.scene.ModelCommand.class,

@@ -10,6 +10,7 @@ import picocli.CommandLine.Command;
                 LibraryShowCommand.class,
                 LibraryImportLegacyCommand.class,
                 LibrarySchemaCommand.class,
+                LibraryCheckCommand.class,
         })
 public final class LibraryCommand {
 }
