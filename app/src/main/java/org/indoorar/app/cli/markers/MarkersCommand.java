@@ -7,6 +7,7 @@ import picocli.CommandLine.Command;
         description = "Print markers: sheets of a library's markers at their exact size, and a campus map with a marker on it.",
         subcommands = {
                 MarkersSheetCommand.class,
+                MarkersMapSheetCommand.class,
         })
 public final class MarkersCommand {
 }
