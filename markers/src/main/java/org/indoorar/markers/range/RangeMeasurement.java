@@ -35,7 +35,10 @@ public final class RangeMeasurement {
 
     /** The view-angle bins of the table, degrees (a row's angle is the most oblique view of its bin). */
     public static final double[] ANGLE_EDGES = {0, 7.5, 17.5, 27.5, 37.5, 47.5, 57.5, 67.5, 77.5, 87.5};
-    /** The detection rate a size bin needs, and every larger one, for the table's minimum side. */
+    /**
+     * The detection rate a size bin needs, and every larger one, for the table's minimum side (a bin
+     * with a single miss passes: in a bin of a few samples one miss is noise).
+     */
     public static final double MIN_RATE = 0.9;
     /** Samples a size bin needs to count. */
     public static final int MIN_BIN_SAMPLES = 3;
@@ -165,8 +168,10 @@ public final class RangeMeasurement {
                 if (bin.size() < MIN_BIN_SAMPLES) {
                     continue;
                 }
-                double rate = bin.stream().filter(Sample::found).count() / (double) bin.size();
-                if (rate < MIN_RATE) {
+                long hits = bin.stream().filter(Sample::found).count();
+                double rate = hits / (double) bin.size();
+                // one miss in a small bin is noise, not the limit
+                if (rate < MIN_RATE && bin.size() - hits >= 2) {
                     allFound = false;
                     break;
                 }

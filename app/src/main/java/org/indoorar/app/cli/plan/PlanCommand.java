@@ -6,6 +6,7 @@ import picocli.CommandLine.Command;
 @Command(name = "plan", mixinStandardHelpOptions = true,
         description = "Plan marker coverage: the detection-range model and where a walk loses its markers.",
         subcommands = {
+                PlanCoverageCommand.class,
                 PlanRangeModelCommand.class,
         })
 public final class PlanCommand {
