@@ -176,6 +176,8 @@ class MapSheetTest {
         Measured m = drawAndMeasure(layer, o, "small");
         assertEquals(500, m.scale(), "it fits at 1:500");
         double tol = 1.0 * m.scale() / 1000; // 1 mm on paper
+        System.out.printf(java.util.Locale.ROOT, "map 1:%.0f: west edge off by %.3f m, north edge by %.3f m%n", m.scale(),
+                m.westE() - 298600.25, m.northN() - 5039650.75);
         assertEquals(298600.25, m.westE(), tol, "building A's west edge");
         assertEquals(5039650.75, m.northN(), tol, "building A's north edge");
     }
@@ -193,6 +195,8 @@ class MapSheetTest {
         assertTrue(m.scale() > 500, "the downtown campus does not fit A4 at 1:500");
         Envelope b = layer.bounds();
         double tol = 1.0 * m.scale() / 1000;
+        System.out.printf(java.util.Locale.ROOT, "SGW map 1:%.0f: west off by %.3f m, north by %.3f m%n", m.scale(),
+                m.westE() - b.getMinX(), m.northN() - b.getMaxY());
         assertEquals(b.getMinX(), m.westE(), tol, "westmost vertex");
         assertEquals(b.getMaxY(), m.northN(), tol, "northmost vertex");
     }

@@ -90,6 +90,7 @@ class SheetRedetectionTest {
         Map<Integer, List<MarkerDetection>> found = detectAll(pdf, lib.dictionary());
         assertEquals(lib.markers().stream().map(MarkerEntry::markerId).sorted().toList(),
                 found.keySet().stream().sorted().toList(), "the ids found on the sheets");
+        double worst = 0;
         for (MarkerEntry m : lib.markers()) {
             List<MarkerDetection> ds = found.get(m.markerId());
             assertEquals(1, ds.size(), "marker " + m.markerId() + " printed once");
@@ -98,11 +99,14 @@ class SheetRedetectionTest {
                 int j = (i + 1) % 4;
                 double side = Math.hypot(d.x(j) - d.x(i), d.y(j) - d.y(i)) / PX_PER_MM;
                 assertEquals(m.sideMm(), side, TOLERANCE_MM, "marker " + m.markerId() + " side " + i);
+                worst = Math.max(worst, Math.abs(side - m.sideMm()));
             }
             // up on the page: the printed top edge (corners 0 and 1) is the top of the image
             assertTrue(d.y(0) < d.y(3) && d.y(1) < d.y(2), "marker " + m.markerId() + " is upright");
             assertTrue(d.x(0) < d.x(1), "marker " + m.markerId() + " is not mirrored");
         }
+        System.out.printf(java.util.Locale.ROOT, "%s: %d markers, worst side error %.3f mm%n", pdf.getFileName(),
+                lib.size(), worst);
     }
 
     @ParameterizedTest

@@ -68,4 +68,69 @@ class MarkersCliTest {
         assertThat(same.exitCode()).isEqualTo(2);
         assertThat(same.out()).contains("error: " + copy + ": marker 0: has the id of marker 0 in " + SAMPLE);
     }
+
+    static final String LAYER = """
+            {"type": "FeatureCollection",
+             "crs": {"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::32188"}},
+             "features": [
+              {"type": "Feature", "id": "A", "properties": {"name": "A"}, "geometry": {"type": "Polygon",
+               "coordinates": [[[298600, 5039650], [298625, 5039650], [298625, 5039630], [298600, 5039630],
+                                [298600, 5039650]]]}},
+              {"type": "Feature", "id": "B", "properties": {"name": "B"}, "geometry": {"type": "Polygon",
+               "coordinates": [[[298640, 5039620], [298680, 5039625], [298675, 5039590], [298645, 5039595],
+                                [298640, 5039620]]]}}
+             ]}
+            """;
+
+    @Test
+    void mapSheetWritesTheMapAndTheLibraryOfItsMarker() throws Exception {
+        Path layer = dir.resolve("campus.geojson");
+        Files.writeString(layer, LAYER);
+        Path lib = dir.resolve("map-markers.xml");
+        Path pdf = dir.resolve("map.pdf");
+        CliRun r = CliRun.of("markers", "map-sheet", "--gis", layer.toString(), "--library-out", lib.toString(),
+                "--out", pdf.toString(), "--marker-id", "4", "--ground", "35");
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).contains("at 1:500").contains("--scale 500");
+        var m = org.indoorar.config.library.MarkerLibraryXml.load(lib).get(0);
+        assertThat(m.markerId()).isEqualTo(4);
+        assertThat(m.normal().z()).isEqualTo(1.0);
+        assertThat(m.up().y()).isEqualTo(1.0);
+        assertThat(m.location().z()).isEqualTo(35.0);
+        // the marker lies inside the map's extent (the lower-right corner of the frame)
+        assertThat(m.location().x()).isBetween(298600.0, 298700.0);
+
+        CliRun small = CliRun.of("markers", "map-sheet", "--gis", layer.toString(), "--library-out", lib.toString(),
+                "--out", pdf.toString(), "--marker-id", "50");
+        assertThat(small.exitCode()).isEqualTo(2);
+        assertThat(small.err()).contains("--marker-id 50 is not in DICT_4X4_50");
+    }
+
+    @Test
+    void planCoverageReportsTheGapOfAWalkTowardAFarMarker() throws Exception {
+        Path lib = dir.resolve("one.xml");
+        Files.writeString(lib, Files.readString(SAMPLE));
+        // walk west toward the sample's markers 0 and 1 (on a wall facing east at E 298700), looking west,
+        // from 40 m to 3 m away
+        StringBuilder csv = new StringBuilder(org.indoorar.common.pose.PoseCsv.HEADER + "\n");
+        for (int i = 0; i <= 370; i++) {
+            double e = 298740 - i * 0.1;
+            // camera axes: x = north (right when facing west), y = down, z = west: the quaternion of that rotation
+            csv.append(String.format(java.util.Locale.ROOT, "%d,%d,1,%.3f,5039512.2,71.5,0.5,-0.5,-0.5,0.5,%n", i,
+                    i * 100, e));
+        }
+        Path walk = dir.resolve("walk.csv");
+        Files.writeString(walk, csv.toString());
+        Path png = dir.resolve("cov.png");
+        CliRun r = CliRun.of("plan", "coverage", "--library", lib.toString(), "--path", walk.toString(), "--out",
+                png.toString());
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        // 200 mm straight on: found up to 554.3 px * 0.2 m / 7.64 px = 14.5 m by the project's table, so the
+        // walk is lost for its first 25 m or so
+        assertThat(r.out()).contains("1 gap").contains("gap 1: from 0.0 m").contains("suggestion:");
+        java.util.regex.Matcher to = java.util.regex.Pattern.compile("\\) to ([0-9.]+) m").matcher(r.out());
+        assertThat(to.find()).isTrue();
+        assertThat(Double.parseDouble(to.group(1))).isBetween(23.0, 28.0);
+        assertThat(javax.imageio.ImageIO.read(png.toFile()).getWidth()).isEqualTo(1400);
+    }
 }
