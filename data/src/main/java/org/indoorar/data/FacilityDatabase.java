@@ -58,7 +58,7 @@ import org.indoorar.data.route.Route;
  * application may share it. Several users share one database through several instances (one per
  * tablet or desk) on an H2 server ({@code indoorar db server}) or a PostgreSQL server.
  *
- * <p>The file database is opened with {@code WRITE_DELAY=0}: H2 then writes each commit to the
+ * <p>An H2 database is opened with {@code WRITE_DELAY=0} (unless its URL names a write delay): H2 then writes each commit to the
  * file before the commit returns, so a process that is killed loses no committed record (with
  * H2's default of 500 ms, the last half second of commits was lost; the test that kills a writer
  * shows it).
@@ -91,7 +91,7 @@ public final class FacilityDatabase implements AutoCloseable {
 
     /** The JDBC URL of the H2 file database at {@code file} (a path without {@code .mv.db}). */
     public static String fileUrl(Path file) {
-        return "jdbc:h2:file:" + file.toAbsolutePath() + ";WRITE_DELAY=0";
+        return "jdbc:h2:file:" + file.toAbsolutePath();
     }
 
     /** The default database: the H2 file {@code facility.mv.db} in the user's data folder. */
@@ -142,7 +142,7 @@ public final class FacilityDatabase implements AutoCloseable {
         }
         Connection c;
         try {
-            c = DriverManager.getConnection(url, p);
+            c = DriverManager.getConnection(durable(url), p);
         } catch (SQLException e) {
             throw new DatabaseUnavailableException("cannot open the database " + redact(url) + ": " + reason(e), e);
         }
@@ -156,6 +156,18 @@ public final class FacilityDatabase implements AutoCloseable {
             }
         }
         return db;
+    }
+
+    /**
+     * An H2 URL with {@code WRITE_DELAY=0} unless it names a write delay itself (or is an
+     * in-memory database): each commit is in the file when it returns.
+     */
+    static String durable(String url) {
+        String upper = url.toUpperCase(Locale.ROOT);
+        if (!upper.startsWith("JDBC:H2:") || upper.startsWith("JDBC:H2:MEM:") || upper.contains(";WRITE_DELAY=")) {
+            return url;
+        }
+        return url + ";WRITE_DELAY=0";
     }
 
     private static String kindOf(String url) throws InputException {
@@ -200,7 +212,7 @@ public final class FacilityDatabase implements AutoCloseable {
 
     private Flyway flyway() {
         return Flyway.configure(FacilityDatabase.class.getClassLoader())
-                .dataSource(url, user, password)
+                .dataSource(durable(url), user, password)
                 .locations(MIGRATIONS)
                 .load();
     }
