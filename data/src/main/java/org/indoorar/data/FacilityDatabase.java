@@ -764,7 +764,11 @@ public final class FacilityDatabase implements AutoCloseable {
 
     /** The route from a world point to the closest exit. */
     public Route routeToExit(Vec3 from) throws InputException {
-        return navGraph().toClosestExit(from);
+        Route r = navGraph().toClosestExit(from);
+        String exitNode = r.nodeIds().get(r.nodeIds().size() - 1);
+        // the exit by its destination name where it has one ("West exit"), else by its node id
+        return destinations().stream().filter(d -> d.nodeId().equals(exitNode)).findFirst()
+                .map(d -> new Route(r.points(), r.nodeIds(), r.lengthM(), d.name())).orElse(r);
     }
 
     /**

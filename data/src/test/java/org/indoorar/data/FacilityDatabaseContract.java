@@ -211,6 +211,7 @@ abstract class FacilityDatabaseContract {
             Route west = db.routeToExit(new Vec3(300012, 5000001, 100));
             assertThat(west.lengthM()).isCloseTo(18.0, within(1e-9));
             assertThat(west.nodeIds()).containsExactly("c2", "c1", "X1");
+            assertThat(west.destination()).isEqualTo("West exit");
             assertThat(west.points()).startsWith(new Vec3(300012, 5000001, 100), new Vec3(300012, 5000000, 100));
             assertThat(west.points().get(west.points().size() - 1)).isEqualTo(new Vec3(299995, 5000000, 100));
             // near the east end the east exit is closer: 1 + 2 + 10

@@ -40,6 +40,10 @@ import picocli.CommandLine.ScopeType;
                 org.indoorar.app.cli.video.SynthVideoCommand.class,
                 org.indoorar.app.cli.track.TrackCommand.class,
                 org.indoorar.app.cli.render.RenderCommand.class,
+                org.indoorar.app.cli.db.DbCommand.class,
+                org.indoorar.app.cli.db.ElementCommand.class,
+                org.indoorar.app.cli.db.InspectCommand.class,
+                org.indoorar.app.cli.db.RouteCommand.class,
                 CommandLine.HelpCommand.class,
         })
 public final class IndoorArCli implements Runnable {
