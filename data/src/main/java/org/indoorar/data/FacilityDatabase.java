@@ -252,7 +252,7 @@ public final class FacilityDatabase implements AutoCloseable {
         if (s.current() != null) {
             for (String t : List.of("sites", "buildings", "floors", "elements", "rooms", "documents", "instructions",
                     "inspections", "defects", "nav_nodes", "nav_edges", "destinations", "walks", "walk_poses",
-                    "live_positions")) {
+                    "live_positions", "live_latest")) {
                 counts.put(t, count(t));
             }
         }
@@ -788,9 +788,42 @@ public final class FacilityDatabase implements AutoCloseable {
 
     // ---------------------------------------------------------------- live positions and walks
 
-    /** Records where users are (one transaction; for one report, a list of one). */
+    /**
+     * Records where users are (one transaction; for one report, a list of one): each position is
+     * added to the history, and each user's newest one (if newer than the one kept) becomes the
+     * user's latest.
+     */
     public void recordPositions(List<LivePosition> positions) {
+        Map<String, LivePosition> newest = new LinkedHashMap<>();
+        for (LivePosition p : positions) {
+            newest.merge(p.user(), p, (a, b) -> b.at().isBefore(a.at()) ? a : b);
+        }
         transaction("recording positions", c -> {
+            try (PreparedStatement up = c.prepareStatement("UPDATE live_latest SET recorded_at = ?, e = ?, n = ?, h = ?,"
+                    + " qx = ?, qy = ?, qz = ?, qw = ? WHERE user_name = ? AND recorded_at <= ?");
+                 PreparedStatement has = c.prepareStatement("SELECT 1 FROM live_latest WHERE user_name = ?");
+                 PreparedStatement ins = c.prepareStatement("INSERT INTO live_latest (user_name, recorded_at, e, n, h,"
+                         + " qx, qy, qz, qw) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)")) {
+                for (LivePosition p : newest.values()) {
+                    up.setObject(1, p.at());
+                    bindPose(up, 2, p.pose());
+                    up.setString(9, p.user());
+                    up.setObject(10, p.at());
+                    if (up.executeUpdate() == 0) {
+                        has.setString(1, p.user());
+                        boolean known;
+                        try (ResultSet rs = has.executeQuery()) {
+                            known = rs.next();
+                        }
+                        if (!known) { // a first report; an older report than the latest changes nothing
+                            ins.setString(1, p.user());
+                            ins.setObject(2, p.at());
+                            bindPose(ins, 3, p.pose());
+                            ins.executeUpdate();
+                        }
+                    }
+                }
+            }
             try (PreparedStatement s = c.prepareStatement("INSERT INTO live_positions (user_name, recorded_at, e, n, h,"
                     + " qx, qy, qz, qw) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)")) {
                 for (LivePosition p : positions) {
@@ -822,20 +855,17 @@ public final class FacilityDatabase implements AutoCloseable {
 
     /** Where each user is now: the latest position of every user, by user name. */
     public synchronized List<LivePosition> latestPositions() {
-        Map<String, LivePosition> latest = new LinkedHashMap<>();
-        try (PreparedStatement s = connection.prepareStatement("SELECT p.user_name, p.recorded_at, p.e, p.n, p.h, p.qx, p.qy,"
-                + " p.qz, p.qw FROM live_positions p JOIN (SELECT user_name, MAX(recorded_at) AS latest FROM live_positions"
-                + " GROUP BY user_name) l ON p.user_name = l.user_name AND p.recorded_at = l.latest"
-                + " ORDER BY p.user_name, p.position_id");
+        List<LivePosition> latest = new ArrayList<>();
+        try (PreparedStatement s = connection.prepareStatement("SELECT user_name, recorded_at, e, n, h, qx, qy, qz, qw"
+                + " FROM live_latest ORDER BY user_name");
              ResultSet rs = s.executeQuery()) {
             while (rs.next()) {
-                latest.put(rs.getString(1), new LivePosition(rs.getString(1), utc(rs.getObject(2, OffsetDateTime.class)),
-                        pose(rs, 3)));
+                latest.add(new LivePosition(rs.getString(1), utc(rs.getObject(2, OffsetDateTime.class)), pose(rs, 3)));
             }
         } catch (SQLException e) {
             throw new DatabaseFailure("reading live positions", e);
         }
-        return new ArrayList<>(latest.values());
+        return latest;
     }
 
     /** A pose of a recorded walk at {@code tS} seconds from its start. */

@@ -268,6 +268,13 @@ abstract class FacilityDatabaseContract {
             assertThat(latest.get(2).pose().position()).isEqualTo(new Vec3(300029, 5000000.5, 101.7));
             assertThat(latest.get(2).at()).isEqualTo(t0.plusSeconds(29));
             assertThat(latest.get(0).pose().rotation().w()).isEqualTo(Math.cos(2.7));
+            // a late report older than the latest goes to the history only
+            db.recordPositions(List.of(new LivePosition("user0", t0.minusHours(1), new Pose(Vec3.ZERO, Quat.IDENTITY)),
+                    new LivePosition("user3", t0, new Pose(new Vec3(1, 2, 3), Quat.IDENTITY))));
+            List<LivePosition> after = db.latestPositions();
+            assertThat(after).extracting(LivePosition::user).containsExactly("user0", "user1", "user2", "user3");
+            assertThat(after.get(0).at()).isEqualTo(t0.plusSeconds(27));
+            assertThat(db.info().rowsPerTable()).containsEntry("live_positions", 32L).containsEntry("live_latest", 4L);
         }
     }
 

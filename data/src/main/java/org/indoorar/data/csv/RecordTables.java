@@ -186,6 +186,12 @@ public final class RecordTables {
                 + t.columns.stream().map(Column::dbName).collect(Collectors.joining(", ")) + ") VALUES ("
                 + t.columns.stream().map(col -> "?").collect(Collectors.joining(", ")) + ")";
         Map<String, PreparedStatement> refChecks = new HashMap<>();
+        java.util.Set<String> known = new java.util.HashSet<>(); // references found already: "table.key=value"
+        boolean wasEmpty;
+        try (PreparedStatement s = c.prepareStatement("SELECT COUNT(*) FROM " + t.table); ResultSet rs = s.executeQuery()) {
+            rs.next();
+            wasEmpty = rs.getLong(1) == 0; // then every row is new: insert without trying an update first
+        }
         Map<List<String>, Integer> seen = new HashMap<>();
         try (PreparedStatement up = c.prepareStatement(update); PreparedStatement ins = c.prepareStatement(insert)) {
             for (int r = 1; r < rows.size(); r++) {
@@ -200,7 +206,8 @@ public final class RecordTables {
                     Column col = t.columns.get(k);
                     Csv.Field f = row.fields().get(fieldOf[k]);
                     values[k] = value(file, col, f);
-                    if (col.refTable != null && values[k] != null) {
+                    if (col.refTable != null && values[k] != null
+                            && !known.contains(col.refTable + "." + col.refKey + "=" + values[k])) {
                         PreparedStatement check = refChecks.get(col.refTable + "." + col.refKey);
                         if (check == null) {
                             check = c.prepareStatement("SELECT 1 FROM " + col.refTable + " WHERE " + col.refKey + " = ?");
@@ -214,6 +221,7 @@ public final class RecordTables {
                                         + " first, or import the whole folder)");
                             }
                         }
+                        known.add(col.refTable + "." + col.refKey + "=" + values[k]);
                     }
                 }
                 List<String> key = keys.stream().map(col -> String.valueOf(values[t.columns.indexOf(col)])).toList();
@@ -229,7 +237,7 @@ public final class RecordTables {
                 for (Column col : keys) {
                     bind(up, p++, col, values[t.columns.indexOf(col)]);
                 }
-                if (up.executeUpdate() == 0) {
+                if (wasEmpty || up.executeUpdate() == 0) {
                     for (int k = 0; k < t.columns.size(); k++) {
                         bind(ins, k + 1, t.columns.get(k), values[k]);
                     }

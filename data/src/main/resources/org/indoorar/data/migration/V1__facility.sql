@@ -145,3 +145,12 @@ CREATE TABLE live_positions (
     qw DOUBLE PRECISION NOT NULL
 );
 CREATE INDEX live_positions_user ON live_positions (user_name, recorded_at);
+
+-- the latest position of each user, kept with every report (what a map of who is where reads)
+CREATE TABLE live_latest (
+    user_name   VARCHAR(200) PRIMARY KEY,
+    recorded_at TIMESTAMP WITH TIME ZONE NOT NULL,
+    e DOUBLE PRECISION NOT NULL, n DOUBLE PRECISION NOT NULL, h DOUBLE PRECISION NOT NULL,
+    qx DOUBLE PRECISION NOT NULL, qy DOUBLE PRECISION NOT NULL, qz DOUBLE PRECISION NOT NULL,
+    qw DOUBLE PRECISION NOT NULL
+);

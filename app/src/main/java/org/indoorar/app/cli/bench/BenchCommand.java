@@ -9,6 +9,7 @@ import picocli.CommandLine.Command;
                 org.indoorar.app.cli.gis.GisBenchCommand.class,
                 TrackingBenchCommand.class,
                 org.indoorar.app.cli.scene.BenchSceneCommand.class,
+                org.indoorar.app.cli.db.DbBenchCommand.class,
         })
 public final class BenchCommand {
 }
