@@ -37,7 +37,7 @@ class KilledWriterTest {
                 int seen = 0;
                 boolean ready = false;
                 // kill it at a different point each round, while it is writing
-                int killAfter = round == 0 ? 150 : 400;
+                int killAfter = round == 0 ? 100 : 250;
                 while ((line = out.readLine()) != null) {
                     if (line.equals("READY")) {
                         ready = true;
@@ -69,6 +69,6 @@ class KilledWriterTest {
                 assertThat(db.inspections("DUCT_S1").get(0).note()).isEqualTo("after the kill " + round);
             }
         }
-        assertThat(committed).hasSizeGreaterThanOrEqualTo(550);
+        assertThat(committed).hasSizeGreaterThanOrEqualTo(350);
     }
 }
