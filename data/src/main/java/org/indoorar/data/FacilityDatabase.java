@@ -324,10 +324,15 @@ public final class FacilityDatabase implements AutoCloseable {
      * @return what was imported, or empty when the database was not empty
      */
     public synchronized Optional<ImportResult> seedIfEmpty(Path recordsFolder) throws IOException {
+        return seedIfEmpty(recordsFolder, null);
+    }
+
+    /** {@link #seedIfEmpty(Path)}, recording the site too (see {@link #importFolder(Path, Records.Site)}). */
+    public synchronized Optional<ImportResult> seedIfEmpty(Path recordsFolder, Records.Site site) throws IOException {
         if (!isEmpty()) {
             return Optional.empty();
         }
-        return Optional.of(importFolder(recordsFolder));
+        return Optional.of(importFolder(recordsFolder, site));
     }
 
     /**
@@ -335,6 +340,16 @@ public final class FacilityDatabase implements AutoCloseable {
      * the order of their references, as one transaction: a wrong value anywhere imports nothing.
      */
     public ImportResult importFolder(Path folder) throws IOException {
+        return importFolder(folder, null);
+    }
+
+    /**
+     * {@link #importFolder(Path)}, and in the same transaction records the site (a campus: its
+     * name and CRS, from its campus.properties) and makes it the site of every building that has none.
+     *
+     * @param site the site, or null
+     */
+    public ImportResult importFolder(Path folder, Records.Site site) throws IOException {
         if (!Files.isDirectory(folder)) {
             throw new InputException(folder, "is not a folder of records");
         }
@@ -349,7 +364,7 @@ public final class FacilityDatabase implements AutoCloseable {
             throw new InputException(folder, "holds none of the records files ("
                     + String.join(", ", RecordTables.ORDER.stream().map(RecordTables.Table::file).toList()) + ")");
         }
-        return importFiles(files);
+        return importFiles(files, site);
     }
 
     /**
@@ -360,6 +375,10 @@ public final class FacilityDatabase implements AutoCloseable {
      * @throws InputException at the file, line and column of the first wrong value; nothing is imported
      */
     public ImportResult importFiles(List<Path> files) throws IOException {
+        return importFiles(files, null);
+    }
+
+    private ImportResult importFiles(List<Path> files, Records.Site site) throws IOException {
         record Parsed(Path file, RecordTables.Table table, List<Csv.Row> rows) {
         }
         List<Parsed> parsed = new ArrayList<>();
@@ -375,6 +394,25 @@ public final class FacilityDatabase implements AutoCloseable {
             for (Parsed p : parsed) {
                 counts.merge(p.file.getFileName().toString(), RecordTables.importRows(c, p.table, p.file, p.rows),
                         Integer::sum);
+            }
+            if (site != null) {
+                try (PreparedStatement up = c.prepareStatement("UPDATE sites SET name = ?, crs = ? WHERE site_id = ?")) {
+                    up.setString(1, site.name());
+                    up.setString(2, site.crs());
+                    up.setString(3, site.id());
+                    if (up.executeUpdate() == 0) {
+                        try (PreparedStatement ins = c.prepareStatement("INSERT INTO sites (site_id, name, crs) VALUES (?, ?, ?)")) {
+                            ins.setString(1, site.id());
+                            ins.setString(2, site.name());
+                            ins.setString(3, site.crs());
+                            ins.executeUpdate();
+                        }
+                    }
+                }
+                try (PreparedStatement link = c.prepareStatement("UPDATE buildings SET site_id = ? WHERE site_id IS NULL")) {
+                    link.setString(1, site.id());
+                    link.executeUpdate();
+                }
             }
             return new ImportResult(counts);
         });
@@ -406,6 +444,32 @@ public final class FacilityDatabase implements AutoCloseable {
             return null;
         });
         return counts;
+    }
+
+    /** The sites (campuses) recorded, by id. */
+    public synchronized List<Records.Site> sites() {
+        List<Records.Site> out = new ArrayList<>();
+        try (PreparedStatement s = connection.prepareStatement("SELECT site_id, name, crs FROM sites ORDER BY site_id");
+             ResultSet rs = s.executeQuery()) {
+            while (rs.next()) {
+                out.add(new Records.Site(rs.getString(1), rs.getString(2), rs.getString(3)));
+            }
+        } catch (SQLException e) {
+            throw new DatabaseFailure("reading sites", e);
+        }
+        return out;
+    }
+
+    /** The site of a building, or null. */
+    public synchronized String siteOf(String buildingId) {
+        try (PreparedStatement s = connection.prepareStatement("SELECT site_id FROM buildings WHERE building_id = ?")) {
+            s.setString(1, buildingId);
+            try (ResultSet rs = s.executeQuery()) {
+                return rs.next() ? rs.getString(1) : null;
+            }
+        } catch (SQLException e) {
+            throw new DatabaseFailure("reading building " + buildingId, e);
+        }
     }
 
     // ---------------------------------------------------------------- elements and rooms

@@ -21,6 +21,10 @@ public final class Records {
     /** A defect's severity. */
     public static final List<String> SEVERITIES = List.of("low", "medium", "high");
 
+    /** A site (a campus): its id, name and projected CRS (an EPSG code such as EPSG:32188). */
+    public record Site(String id, String name, String crs) {
+    }
+
     public record Building(String id, String name, Integer levels, Double heightM) {
     }
 

@@ -90,6 +90,15 @@ abstract class FacilityDatabaseContract {
     }
 
     @Test
+    void aCampusImportRecordsItsSiteAndLinksItsBuildings() throws IOException {
+        try (FacilityDatabase db = openNew()) {
+            db.seedIfEmpty(TestRecords.copyTo(tmp.resolve("site")), new Records.Site("campus", "Test campus", "EPSG:32188"));
+            assertThat(db.sites()).containsExactly(new Records.Site("campus", "Test campus", "EPSG:32188"));
+            assertThat(db.siteOf("B1")).isEqualTo("campus");
+        }
+    }
+
+    @Test
     void reimportingAnEditedSpreadsheetUpdatesTheRecordAndItsVersion() throws IOException {
         try (FacilityDatabase db = seeded()) {
             Path rooms = tmp.resolve("edited/rooms.csv");
@@ -298,7 +307,8 @@ abstract class FacilityDatabaseContract {
         try (FacilityDatabase db = openNew()) {
             assertThat(db.seedIfEmpty(records)).isPresent().get().extracting(r -> r.total()).isEqualTo(1 + 2 + 10 + 4 + 3 + 3 + 13 + 12 + 6);
             db.addInspection("R101", "jdoe", "ok");
-            assertThat(db.seedIfEmpty(records)).isEmpty();
+            assertThat(db.seedIfEmpty(records, new Records.Site("campus", "Campus", "EPSG:32188"))).isEmpty();
+            assertThat(db.sites()).isEmpty();
             assertThat(db.inspections("R101")).hasSize(1);
         }
     }

@@ -33,9 +33,10 @@ import picocli.CommandLine.Spec;
  * queries, live position inserts.
  */
 @Command(name = "db", mixinStandardHelpOptions = true,
-        description = {"Measure the facility database on a generated building: the import of its records, route "
-                + "queries on its navigation graph, and inserts of live positions. Uses a new H2 file database in a "
-                + "temporary folder unless --db names an (empty) database."})
+        description = {"Measure the facility database on a generated building.",
+                "",
+                "The import of its records, route queries on its navigation graph, and inserts of live positions. "
+                        + "Uses a new H2 file database in a temporary folder unless --db names an (empty) database."})
 public final class DbBenchCommand implements Callable<Integer> {
 
     @Spec

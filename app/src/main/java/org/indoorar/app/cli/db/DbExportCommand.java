@@ -16,8 +16,10 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar db export --out DIR}: the records files of the database. */
 @Command(name = "export", mixinStandardHelpOptions = true,
-        description = {"Write the records of the database as the records files (CSV, a header row, UTF-8; the same "
-                + "files and columns 'db import' reads) into a folder. Each file is written whole or not at all."})
+        description = {"Write the records of the database as records files (CSV) into a folder.",
+                "",
+                "A header row, UTF-8; the same files and columns 'db import' reads. Each file is written whole or "
+                        + "not at all."})
 public final class DbExportCommand implements Callable<Integer> {
 
     @Spec

@@ -12,6 +12,7 @@ import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.data.FacilityDatabase;
+import org.indoorar.data.Records;
 import org.indoorar.data.csv.RecordTables;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
@@ -23,13 +24,15 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar db import}: records files (CSV) into the database. */
 @Command(name = "import", mixinStandardHelpOptions = true,
-        description = {"Import records files (CSV with a header row, as a spreadsheet saves them) into the database, "
-                + "all in one transaction: a wrong value anywhere imports nothing, and the message names the file, "
-                + "line and column. A row whose key exists updates that record.",
+        description = {"Import records files (CSV) into the database.",
+                "",
+                "CSV with a header row, as a spreadsheet saves them, all in one transaction: a wrong value anywhere "
+                        + "imports nothing, and the message names the file, line and column. A row whose key exists "
+                        + "updates that record.",
                 "",
                 "Each file's table comes from its name (elements.csv, rooms.csv, ...), else from its header. "
-                        + "--campus DIR imports all the records of a campus folder (its 'records' folder) in the order "
-                        + "their references need.",
+                        + "--campus DIR imports all the records of a campus folder (its records folder) in the order "
+                        + "their references need, and records the site.",
                 "",
                 "  indoorar db import elements.csv rooms.csv",
                 "  indoorar db import --campus data/sample/campus"})
@@ -42,12 +45,12 @@ public final class DbImportCommand implements Callable<Integer> {
     DbOptions db;
 
     static final class Source {
-        @Parameters(arity = "1..*", paramLabel = "FILE.csv", description = "Records files: " + "buildings.csv, floors.csv, "
-                + "elements.csv, rooms.csv, documents.csv, instructions.csv, nav_nodes.csv, nav_edges.csv, destinations.csv")
+        @Parameters(arity = "1..*", paramLabel = "FILE.csv", description = "Records files (buildings, floors, elements, rooms, documents, "
+                + "instructions, nav_nodes, nav_edges, destinations; .csv)")
         List<Path> files;
 
         @Option(names = "--campus", paramLabel = "DIR",
-                description = "A campus folder: imports the records folder its campus.properties names (default DIR/records)")
+                description = "A campus folder: imports the records folder its properties name (default DIR/records)")
         Path campus;
     }
 
@@ -58,8 +61,10 @@ public final class DbImportCommand implements Callable<Integer> {
     public Integer call() {
         List<Path> files;
         Path folder = null;
+        Records.Site site = null;
         if (source.campus != null) {
             folder = recordsFolder(source.campus);
+            site = site(source.campus);
             files = null;
         } else {
             files = source.files;
@@ -73,7 +78,7 @@ public final class DbImportCommand implements Callable<Integer> {
         long t0;
         try (FacilityDatabase d = db.open()) {
             t0 = System.nanoTime();
-            result = folder != null ? d.importFolder(folder) : d.importFiles(files);
+            result = folder != null ? d.importFolder(folder, site) : d.importFiles(files);
         } catch (IOException e) {
             throw new UserError("cannot read the records: " + UserError.reason(e), e);
         }
@@ -87,22 +92,38 @@ public final class DbImportCommand implements Callable<Integer> {
         return ExitCodes.OK;
     }
 
-    /** The records folder of a campus folder: campus.properties' {@code records}, else DIR/records. */
-    static Path recordsFolder(Path campus) {
+    /** A campus folder's campus.properties (empty when it has none). */
+    static Properties properties(Path campus) {
         if (!Files.isDirectory(campus)) {
             throw new UserError(campus + ": not a folder");
         }
         Path props = campus.resolve("campus.properties");
-        String records = "records";
+        Properties p = new Properties();
         if (Files.isRegularFile(props)) {
-            Properties p = new Properties();
             try (InputStream in = Files.newInputStream(props)) {
                 p.load(new java.io.InputStreamReader(in, java.nio.charset.StandardCharsets.UTF_8));
             } catch (IOException | IllegalArgumentException e) {
                 throw new UserError(props + ": cannot read: " + e.getMessage(), e);
             }
-            records = p.getProperty("records", records).strip();
         }
+        return p;
+    }
+
+    /** The site of a campus folder: its folder name as id, campus.properties' name and crs; null without a name. */
+    static Records.Site site(Path campus) {
+        Properties p = properties(campus);
+        String name = p.getProperty("name");
+        if (name == null || name.isBlank()) {
+            return null;
+        }
+        Path fileName = campus.toAbsolutePath().normalize().getFileName();
+        return new Records.Site(fileName == null ? "site" : fileName.toString(), name.strip(),
+                p.getProperty("crs") == null ? null : p.getProperty("crs").strip());
+    }
+
+    /** The records folder of a campus folder: campus.properties' {@code records}, else DIR/records. */
+    static Path recordsFolder(Path campus) {
+        String records = properties(campus).getProperty("records", "records").strip();
         Path dir = campus.resolve(records);
         if (!Files.isDirectory(dir)) {
             throw new UserError(dir + ": no records folder in the campus folder");

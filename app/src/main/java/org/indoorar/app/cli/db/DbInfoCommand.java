@@ -12,8 +12,10 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar db info}: what database, which schema version, how many records. */
 @Command(name = "info", mixinStandardHelpOptions = true,
-        description = {"Show the database: its URL, product, schema version, pending migrations and the number of "
-                + "records of each table. Changes nothing (a database that does not exist is not created)."})
+        description = {"Show the database, its schema version and its records.",
+                "",
+                "Its URL, product, schema version, pending migrations and the number of records of each table. "
+                        + "Changes nothing (a database that does not exist is not created)."})
 public final class DbInfoCommand implements Callable<Integer> {
 
     @Spec

@@ -11,8 +11,10 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar db init}: creates the database and its schema. */
 @Command(name = "init", mixinStandardHelpOptions = true,
-        description = {"Create the database (an H2 file, or the schema in an empty PostgreSQL database) with the "
-                + "whole schema. A database that exists is migrated to the current schema, nothing else."})
+        description = {"Create the database with its whole schema.",
+                "",
+                "An H2 file, or the schema in an empty PostgreSQL database. A database that exists is migrated to the "
+                        + "current schema, nothing else."})
 public final class DbInitCommand implements Callable<Integer> {
 
     @Spec

@@ -12,8 +12,10 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar db migrate}: applies the pending migrations. */
 @Command(name = "migrate", mixinStandardHelpOptions = true,
-        description = {"Bring an existing database to the current schema (after an update of IndoorAR). "
-                + "The tools do this on their own on first use; this tool does it alone and says what it did."})
+        description = {"Bring an existing database to the current schema.",
+                "",
+                "After an update of IndoorAR. The tools do this on their own on first use; this tool does it alone "
+                        + "and says what it did."})
 public final class DbMigrateCommand implements Callable<Integer> {
 
     @Spec

@@ -10,10 +10,9 @@ import picocli.CommandLine.Option;
 public final class DbOptions {
 
     @Option(names = "--db", paramLabel = "URL",
-            description = "The database: jdbc:h2:file:PATH, jdbc:h2:tcp://HOST:PORT/NAME (a 'db server') or "
-                    + "jdbc:postgresql://HOST:PORT/NAME (default: $" + FacilityDatabase.ENV_URL + ", else the H2 file "
-                    + "facility.mv.db in the user's data folder). A login: " + FacilityDatabase.ENV_USER + ", "
-                    + FacilityDatabase.ENV_PASSWORD + ".")
+            description = "The database's JDBC URL: an H2 file, an H2 server ('db server') or PostgreSQL, see "
+                    + "docs/data.md (default: $" + FacilityDatabase.ENV_URL + ", else the H2 file in the user's data "
+                    + "folder). The login: $" + FacilityDatabase.ENV_USER + ", $" + FacilityDatabase.ENV_PASSWORD + ".")
     String url;
 
     /** The URL to use. */

@@ -17,8 +17,10 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar db server}: an H2 TCP server over the file database. */
 @Command(name = "server", mixinStandardHelpOptions = true,
-        description = {"Serve the H2 file database over TCP so that several tablets and desks use one database "
-                + "(each with --db jdbc:h2:tcp://HOST:PORT/facility or INDOORAR_DB). Runs until stopped (Ctrl+C).",
+        description = {"Serve the H2 file database to a team over TCP.",
+                "",
+                "Several tablets and desks then use one database, each with the --db URL that the server prints (or "
+                        + "INDOORAR_DB). Runs until stopped (Ctrl+C).",
                 "",
                 "Only this machine may connect unless --allow-others; only the existing database is served. For a "
                         + "team that stays, prefer PostgreSQL (see docs/data.md)."})

@@ -18,8 +18,10 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar element show ID}. */
 @Command(name = "show", mixinStandardHelpOptions = true,
-        description = {"Print an element's record: kind, name, building, floor, attributes, its room (number, "
-                + "occupant, office hours, status), documents, task instructions, inspections and defects."})
+        description = {"Print an element's record, documents, instructions, inspections and defects.",
+                "",
+                "Kind, name, building, floor, attributes, its room (number, occupant, office hours, status), "
+                        + "documents, task instructions, inspections and defects."})
 public final class ElementShowCommand implements Callable<Integer> {
 
     @Spec

@@ -17,8 +17,10 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar route --from E,N,H (--to-exit | --to NAME)}. */
 @Command(name = "route", mixinStandardHelpOptions = true,
-        description = {"The shortest route over the navigation graph from a world point to the closest exit or to a "
-                + "named destination: the polyline of world points (E,N,H, one a line) and its length in metres.",
+        description = {"The shortest route to the closest exit or to a destination.",
+                "",
+                "Over the navigation graph, from a world point: the polyline of world points, one E,N,H a line, "
+                        + "and its length in metres.",
                 "",
                 "The start joins the graph on its own floor, at the closest point of the closest path."})
 public final class RouteCommand implements Callable<Integer> {

@@ -27,7 +27,7 @@ class DbCliTest {
         db = "jdbc:h2:file:" + tmp.resolve("data/facility");
         campus = tmp.resolve("campus");
         Path r = Files.createDirectories(campus.resolve("recs"));
-        Files.writeString(campus.resolve("campus.properties"), "name=Test\nrecords=recs\n");
+        Files.writeString(campus.resolve("campus.properties"), "name=Test campus\ncrs=EPSG:32188\nrecords=recs\n");
         Files.writeString(r.resolve("buildings.csv"), "building_id,name,levels,height_m\nB,Hall,1,4\n");
         Files.writeString(r.resolve("floors.csv"), "floor_id,building_id,level,name,elevation_m\nB-1,B,1,Ground,20\n");
         Files.writeString(r.resolve("elements.csv"), "element_id,kind,name,building_id,floor_id,attributes\n"
@@ -82,6 +82,7 @@ class DbCliTest {
 
         CliRun info = CliRun.of("db", "info", "--db", db);
         assertThat(info.out()).contains("schema:   version 1, up to date").containsPattern("inspections +1")
+                .containsPattern("sites +1")
                 .containsPattern("elements +2");
     }
 
