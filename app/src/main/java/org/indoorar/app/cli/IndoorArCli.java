@@ -38,6 +38,7 @@ import picocli.CommandLine.ScopeType;
                 org.indoorar.app.cli.gis.GisCommand.class,
                 org.indoorar.app.cli.video.CalibrateCommand.class,
                 org.indoorar.app.cli.video.SynthVideoCommand.class,
+                org.indoorar.app.cli.video.RenderVideoCommand.class,
                 org.indoorar.app.cli.track.TrackCommand.class,
                 org.indoorar.app.cli.render.RenderCommand.class,
                 CommandLine.HelpCommand.class,

@@ -1,0 +1,108 @@
+package org.indoorar.app.cli.video;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.function.BiConsumer;
+import org.indoorar.common.geom.Pose;
+import org.indoorar.common.geom.Vec3;
+import org.indoorar.common.pose.PoseCsvWriter;
+import org.indoorar.common.pose.TrackedPose;
+import org.indoorar.config.library.MarkerEntry;
+import org.indoorar.config.library.MarkerLibrary;
+import org.indoorar.scene.video.PinholeCamera;
+import org.indoorar.scene.video.PosePath;
+import org.indoorar.scene.video.VideoRenderer;
+import org.indoorar.tracking.video.MjpegAviWriter;
+import org.opencv.core.CvType;
+import org.opencv.core.Mat;
+
+/**
+ * Writes a jME recording: every pose of a path rendered by a {@link VideoRenderer} into an MJPEG
+ * AVI, and the same poses as the truth pose CSV ({@code markers}: the library markers whose four
+ * corners are in front of the camera and at least one pixel inside the frame; occlusion is not
+ * considered). Both files appear only when complete.
+ */
+public final class JmeRecording {
+
+    private JmeRecording() {
+    }
+
+    /**
+     * A pose as the pose CSV writes it: the centre rounded to the micrometre (the CSV's six
+     * decimals), so that the truth file holds exactly the pose that was rendered.
+     */
+    public static Pose asWritten(Pose p) {
+        Vec3 c = p.position();
+        return new Pose(new Vec3(round6(c.x()), round6(c.y()), round6(c.z())), p.rotation());
+    }
+
+    private static double round6(double v) {
+        return Math.round(v * 1e6) / 1e6;
+    }
+
+    /** The ids of the library's markers wholly in view of a pose. */
+    public static List<Integer> inView(MarkerLibrary library, PinholeCamera k, Pose pose) {
+        List<Integer> ids = new ArrayList<>();
+        for (MarkerEntry m : library.markers()) {
+            // seen from the front only
+            if (m.normal().dot(pose.position().minus(m.location())) <= 0) {
+                continue;
+            }
+            boolean all = true;
+            for (Vec3 c : m.cornersInWorld()) {
+                if (!k.inside(k.project(pose, c), 1)) {
+                    all = false;
+                    break;
+                }
+            }
+            if (all) {
+                ids.add(m.markerId());
+            }
+        }
+        return ids;
+    }
+
+    /**
+     * Renders and writes the path.
+     *
+     * @param progress told (frames done, the frame's BGR bytes) after each frame
+     * @return the number of frames written
+     */
+    public static int write(VideoRenderer renderer, PosePath path, MarkerLibrary library, Path avi, Path truth,
+                            int quality, BiConsumer<Integer, byte[]> progress) throws IOException {
+        PinholeCamera k = renderer.camera();
+        MjpegAviWriter out = new MjpegAviWriter(avi, k.width(), k.height(), path.fps(), quality);
+        PoseCsvWriter csv;
+        try {
+            csv = new PoseCsvWriter(truth);
+        } catch (IOException | RuntimeException e) {
+            out.abort();
+            throw e;
+        }
+        boolean ok = false;
+        Mat frame = new Mat(k.height(), k.width(), CvType.CV_8UC3);
+        try {
+            for (int i = 0; i < path.size(); i++) {
+                Pose p = asWritten(path.poses().get(i));
+                byte[] bgr = renderer.renderBgr(p);
+                frame.put(0, 0, bgr);
+                out.write(frame);
+                csv.write(new TrackedPose(i, path.timeMs(i), true, p, inView(library, k, p)));
+                progress.accept(i + 1, bgr);
+            }
+            ok = true;
+        } finally {
+            frame.release();
+            if (ok) {
+                out.close();
+                csv.close();
+            } else {
+                out.abort();
+                csv.abort();
+            }
+        }
+        return path.size();
+    }
+}
