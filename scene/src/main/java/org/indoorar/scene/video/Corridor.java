@@ -24,7 +24,7 @@ import org.indoorar.scene.graph.JmeSiteFrame;
  * <p>Its markers (DICT_4X4_50, 200 mm black squares, centres 1.55 m above the floor, 1 mm in
  * front of the wall so the sheet does not fight the wall for depth): ids 1 to 4 on the north wall
  * at E = 3.0, 7.0, 8.2, 12.5 (facing south); ids 5 and 6 on the south wall at E = 5.0, 10.0
- * (facing north); id 7 on the ceiling at E = 11, on the centre line (facing down, up = east); ids 8
+ * (facing north); id 7 on the ceiling at E = 10, on the centre line between two luminaires (facing down, up = east); ids 8
  * and 9 on the east end wall at N = +0.6 and +1.2 (facing west). The world is MTM zone 8
  * (EPSG:32188) coordinates around {@link #ORIGIN}: real magnitudes, so every recording runs through
  * the world-to-site arithmetic.
@@ -40,6 +40,8 @@ public final class Corridor {
     public static final double MARKER_SIDE_MM = 200;
     /** How far the marker sheets stand in front of their wall, metres. */
     public static final double SHEET_OFFSET = 0.001;
+    /** The ceiling marker's E, metres from the west end (between the luminaires at 8.75 and 11.25). */
+    public static final double CEILING_MARKER_E = 10.0;
     /** Luminaires along the centre line, E metres from the west end. */
     static final double[] LIGHTS_E = {1.25, 3.75, 6.25, 8.75, 11.25, 13.75};
 
@@ -73,7 +75,7 @@ public final class Corridor {
         for (double e : new double[] {5.0, 10.0}) {
             m.add(marker(id++, "south wall E " + e, at(e, -HALF_WIDTH + SHEET_OFFSET, MARKER_HEIGHT), north, up));
         }
-        m.add(marker(id++, "ceiling E 11", at(11.0, 0, HEIGHT - SHEET_OFFSET), new Vec3(0, 0, -1), Vec3.UNIT_X));
+        m.add(marker(id++, "ceiling E 10", at(CEILING_MARKER_E, 0, HEIGHT - SHEET_OFFSET), new Vec3(0, 0, -1), Vec3.UNIT_X));
         for (double n : new double[] {0.6, 1.2}) {
             m.add(marker(id++, "east end wall N " + n, at(LENGTH - SHEET_OFFSET, n, MARKER_HEIGHT), new Vec3(-1, 0, 0),
                     up));
@@ -108,6 +110,8 @@ public final class Corridor {
         Material floor = lit(assets, SceneTextures.texture(SceneTextures.floorTiles(1024, 4, seed + 2), true, anisotropy));
         Material ceiling = lit(assets, SceneTextures.texture(SceneTextures.ceilingPanels(512, 4, seed + 3), true,
                 anisotropy));
+        // the ceiling gets its light from the walls and floor as much as from the lamps: more ambient
+        ceiling.setColor("Ambient", ColorRGBA.White.mult(1.9f));
         Material wood = lit(assets, SceneTextures.texture(SceneTextures.wood(256, seed + 4), true, anisotropy));
         Material frame = plain(assets, new ColorRGBA(0.36f, 0.36f, 0.38f, 1));
         Material skirting = plain(assets, new ColorRGBA(0.22f, 0.2f, 0.19f, 1));

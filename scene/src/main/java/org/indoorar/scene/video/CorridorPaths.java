@@ -135,10 +135,10 @@ public final class CorridorPaths {
         double p1 = r.nextDouble() * 2 * Math.PI;
         double p2 = r.nextDouble() * 2 * Math.PI;
         double speed = 0.6;
-        double start = 9.0;
-        double stop = 11.6;
+        double start = Corridor.CEILING_MARKER_E - 2.0;
+        double stop = Corridor.CEILING_MARKER_E + 0.6;
         int n = (int) Math.round((stop - start) / speed * fps);
-        Vec3 marker = Corridor.at(11.0, 0, Corridor.HEIGHT);
+        Vec3 marker = Corridor.at(Corridor.CEILING_MARKER_E, 0, Corridor.HEIGHT);
         List<Pose> poses = new ArrayList<>(n);
         for (int i = 0; i < n; i++) {
             double t = i / fps;

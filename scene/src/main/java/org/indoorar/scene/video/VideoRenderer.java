@@ -251,6 +251,10 @@ public final class VideoRenderer implements AutoCloseable {
         Material mat = Corridor.lit(host.app().getAssetManager(),
                 SceneTextures.texture(SceneTextures.markerSheet(p), false, anisotropy));
         mat.setColor("Specular", new ColorRGBA(0.03f, 0.03f, 0.03f, 1));
+        if (m.normal().z() < -0.5) {
+            // a sheet facing down is lit by what the floor and walls send back: more ambient, as the ceiling
+            mat.setColor("Ambient", ColorRGBA.White.mult(1.9f));
+        }
         mat.getAdditionalRenderState().setPolyOffset(-2, -4);
         mat.getAdditionalRenderState().setFaceCullMode(RenderState.FaceCullMode.Back);
         return WorldQuads.quad("marker " + m.markerId(), site, bottomLeft, right.times(side), up.times(side), mat);
