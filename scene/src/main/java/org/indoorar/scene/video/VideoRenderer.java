@@ -215,6 +215,12 @@ public final class VideoRenderer implements AutoCloseable {
         }
     }
 
+    /** Adds an ambient light of a strength 0..1 (grey). */
+    public void addAmbientLight(double strength) {
+        float s = (float) strength;
+        host.run(() -> root.addLight(new com.jme3.light.AmbientLight(new ColorRGBA(s, s, s, 1))));
+    }
+
     /** Adds a point light at a world point (E, N, H), with its reach in metres and its strength 0..1. */
     public void addPointLight(Vec3 world, double radius, double strength) {
         float s = (float) strength;
