@@ -20,7 +20,7 @@ import org.opencv.core.Mat;
 
 /**
  * Writes a jME recording: every pose of a path rendered by a {@link VideoRenderer} into an MJPEG
- * AVI, and the same poses as the truth pose CSV ({@code markers}: the library markers whose four
+ * AVI (through a lens distortion when one is given), and the same poses as the truth pose CSV ({@code markers}: the library markers whose four
  * corners are in front of the camera and at least one pixel inside the frame; occlusion is not
  * considered). Both files appear only when complete.
  */
@@ -42,8 +42,8 @@ public final class JmeRecording {
         return Math.round(v * 1e6) / 1e6;
     }
 
-    /** The ids of the library's markers wholly in view of a pose. */
-    public static List<Integer> inView(MarkerLibrary library, PinholeCamera k, Pose pose) {
+    /** The ids of the library's markers wholly in view of a pose (through the lens, when there is one). */
+    public static List<Integer> inView(MarkerLibrary library, PinholeCamera k, LensDistortion lens, Pose pose) {
         List<Integer> ids = new ArrayList<>();
         for (MarkerEntry m : library.markers()) {
             // seen from the front only
@@ -52,7 +52,8 @@ public final class JmeRecording {
             }
             boolean all = true;
             for (Vec3 c : m.cornersInWorld()) {
-                if (!k.inside(k.project(pose, c), 1)) {
+                double[] uv = lens == null ? k.project(pose, c) : lens.project(pose, c);
+                if (!k.inside(uv, 1)) {
                     all = false;
                     break;
                 }
@@ -67,13 +68,16 @@ public final class JmeRecording {
     /**
      * Renders and writes the path.
      *
+     * @param output   the camera of the frames written (the renderer's, or the lens's frame)
+     * @param lens     the lens distortion to draw, or null for the renderer's ideal pinhole
      * @param progress told (frames done, the frame's BGR bytes) after each frame
      * @return the number of frames written
      */
-    public static int write(VideoRenderer renderer, PosePath path, MarkerLibrary library, Path avi, Path truth,
-                            int quality, BiConsumer<Integer, byte[]> progress) throws IOException {
-        PinholeCamera k = renderer.camera();
-        MjpegAviWriter out = new MjpegAviWriter(avi, k.width(), k.height(), path.fps(), quality);
+    public static int write(VideoRenderer renderer, PinholeCamera output, LensDistortion lens, PosePath path,
+                            MarkerLibrary library, Path avi, Path truth, int quality,
+                            BiConsumer<Integer, byte[]> progress) throws IOException {
+        PinholeCamera ideal = renderer.camera();
+        MjpegAviWriter out = new MjpegAviWriter(avi, output.width(), output.height(), path.fps(), quality);
         PoseCsvWriter csv;
         try {
             csv = new PoseCsvWriter(truth);
@@ -82,19 +86,29 @@ public final class JmeRecording {
             throw e;
         }
         boolean ok = false;
-        Mat frame = new Mat(k.height(), k.width(), CvType.CV_8UC3);
+        Mat drawn = new Mat(ideal.height(), ideal.width(), CvType.CV_8UC3);
+        Mat frame = lens == null ? drawn : new Mat(output.height(), output.width(), CvType.CV_8UC3);
+        byte[] written = lens == null ? null : new byte[output.width() * output.height() * 3];
         try {
             for (int i = 0; i < path.size(); i++) {
                 Pose p = asWritten(path.poses().get(i));
                 byte[] bgr = renderer.renderBgr(p);
-                frame.put(0, 0, bgr);
+                drawn.put(0, 0, bgr);
+                if (lens != null) {
+                    lens.apply(drawn, frame);
+                    frame.get(0, 0, written);
+                    bgr = written;
+                }
                 out.write(frame);
-                csv.write(new TrackedPose(i, path.timeMs(i), true, p, inView(library, k, p)));
+                csv.write(new TrackedPose(i, path.timeMs(i), true, p, inView(library, output, lens, p)));
                 progress.accept(i + 1, bgr);
             }
             ok = true;
         } finally {
-            frame.release();
+            drawn.release();
+            if (frame != drawn) {
+                frame.release();
+            }
             if (ok) {
                 out.close();
                 csv.close();

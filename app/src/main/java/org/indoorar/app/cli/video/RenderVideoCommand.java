@@ -47,8 +47,8 @@ import picocli.CommandLine.Spec;
         description = {"Render a recording of markers with jMonkeyEngine, with its exact ground truth.",
                 "",
                 "Lit, textured walls; the markers as mipmapped, anisotropically filtered textures on white "
-                        + "sheets; multisampling; the camera's exact pinhole projection (lens distortion is not "
-                        + "drawn). Writes four files: NAME.avi (MJPEG), NAME-truth.csv (the pose every frame was "
+                        + "sheets; multisampling; the camera's exact projection (OpenCV's model, its lens "
+                        + "distortion drawn when it has one). Writes four files: NAME.avi (MJPEG), NAME-truth.csv (the pose every frame was "
                         + "rendered from, a pose CSV as 'indoorar track' writes), NAME-camera.yml (the "
                         + "intrinsics) and NAME-markers.xml (the marker library).",
                 "",
@@ -112,9 +112,16 @@ public final class RenderVideoCommand implements Callable<Integer>, OpenGlComman
     Path markersOut;
 
     @Option(names = "--camera", paramLabel = "FILE",
-            description = "Camera intrinsics (OpenCV .yml/.xml; its distortion is not drawn); default: an ideal "
+            description = "Camera intrinsics (OpenCV .yml/.xml; its lens distortion is drawn); default: an ideal "
                     + "camera of --width, --height and --fov")
     Path camera;
+
+    @Option(names = "--barrel", paramLabel = "K1",
+            description = "Give the ideal camera a radial distortion k1 (barrel when negative, e.g. -0.28)")
+    Double barrel;
+
+    @Option(names = "--no-distortion", description = "Draw the ideal pinhole even when --camera has lens distortion")
+    boolean noDistortion;
 
     @Option(names = "--width", defaultValue = "640", description = "Frame width (default ${DEFAULT-VALUE})")
     int width;
@@ -218,12 +225,29 @@ public final class RenderVideoCommand implements Callable<Integer>, OpenGlComman
         }
         PrintWriter err = spec.commandLine().getErr();
         PrintWriter o = spec.commandLine().getOut();
-        if (hasDistortion(k)) {
-            err.println("note: " + camera + " has lens distortion; it is not drawn: the frames are of the ideal "
-                    + "pinhole, and " + cameraFile.getFileName() + " says so (no distortion coefficients)");
+        if (barrel != null) {
+            if (!(barrel > -1 && barrel < 1)) {
+                throw new UserError("--barrel must be a k1 between -1 and 1, got " + barrel);
+            }
+            if (camera != null) {
+                throw new UserError("--barrel goes with the ideal camera (--width, --height, --fov), not --camera");
+            }
+            k = new CameraIntrinsics(k.width(), k.height(), k.fx(), k.fy(), k.cx(), k.cy(),
+                    new double[] {barrel, 0, 0, 0, 0});
+        }
+        if (noDistortion && hasDistortion(k)) {
             k = new CameraIntrinsics(k.width(), k.height(), k.fx(), k.fy(), k.cx(), k.cy(), new double[0]);
         }
         PinholeCamera pinhole = new PinholeCamera(k.width(), k.height(), k.fx(), k.fy(), k.cx(), k.cy());
+        LensDistortion lens = null;
+        if (hasDistortion(k)) {
+            try {
+                lens = LensDistortion.of(k);
+            } catch (IllegalArgumentException e) {
+                throw new UserError((camera != null ? camera + ": " : "--barrel: ") + e.getMessage());
+            }
+        }
+        PinholeCamera drawnCamera = lens == null ? pinhole : lens.render();
 
         MarkerLibrary library;
         PosePath path;
@@ -274,7 +298,11 @@ public final class RenderVideoCommand implements Callable<Integer>, OpenGlComman
         int samples;
         err.println("rendering " + path.name() + ": " + n + " frames, " + k.width() + "x" + k.height() + " ...");
         err.flush();
-        try (VideoRenderer r = VideoRenderer.start(pinhole, site, msaa, anisotropy)) {
+        try (LensDistortion closeLens = lens; VideoRenderer r = VideoRenderer.start(drawnCamera, site, msaa, anisotropy)) {
+            if (lens != null) {
+                err.printf(Locale.ROOT, "drawing the lens distortion: an ideal %dx%d image resampled (worst round trip "
+                        + "%.1g px)%n", drawnCamera.width(), drawnCamera.height(), lens.worstRoundTripPx());
+            }
             samples = r.samples();
             if (samples < msaa) {
                 err.println("note: the OpenGL driver gives " + samples + " samples a pixel, not " + msaa);
@@ -296,7 +324,7 @@ public final class RenderVideoCommand implements Callable<Integer>, OpenGlComman
             }
             final int total = n;
             final String stem = stem(out);
-            written = JmeRecording.write(r, path, library, out, truthFile, quality, (done, bgr) -> {
+            written = JmeRecording.write(r, pinhole, lens, path, library, out, truthFile, quality, (done, bgr) -> {
                 if (pngDir != null && (done - 1) % pngEvery == 0) {
                     savePng(bgr, pinhole, pngDir.resolve(String.format(Locale.ROOT, "%s-%05d.png", stem, done - 1)));
                 }
