@@ -58,7 +58,7 @@ import org.indoorar.scene.render.OffscreenRenderer;
  * library's side at the library's pose, with a {@link SceneTextures#QUIET_CELLS}-cell white quiet
  * zone, drawn with a small polygon offset so that a sheet lying on a wall wins the depth test
  * without leaving its true plane. Lights: the corridor's, or the scene graph's defaults for
- * models, plus any added with {@link #addPointLight}.
+ * models (on the whole recording, marker sheets included), plus any added with {@link #addPointLight}.
  *
  * <p>Image formation: per-pixel Phong lighting (jME's Lighting material, single pass); textures
  * mipmapped (trilinear) and anisotropically filtered; multisampling into an offscreen buffer that
@@ -189,7 +189,8 @@ public final class VideoRenderer implements AutoCloseable {
 
     /**
      * Loads .glb models into the scene, placed as {@link SceneGraph#load} places them (their
-     * origin, or a placement stored beside them), lit by the scene graph's default lights and any
+     * origin, or a placement stored beside them), lit, with the marker sheets, by the scene graph's
+     * default lights (on the whole recording) and any
      * {@linkplain #addPointLight point lights}; their textures get the same filtering as the corridor's.
      */
     public void addModels(List<Path> glbs) throws IOException {
@@ -197,6 +198,12 @@ public final class VideoRenderer implements AutoCloseable {
         host.run(() -> {
             if (models == null) {
                 models = new SceneGraph(site, host.app().getAssetManager());
+                // the scene graph's lights are on its model node, where the marker sheets are not: the
+                // same lights go on the recording's root instead, so sheets and models share them
+                models.setLightsOn(false);
+                for (Light l : defaultLights()) {
+                    root.addLight(l);
+                }
                 root.attachChild(models.model());
             }
             GlbLoader loader = new GlbLoader(host.app().getAssetManager());
@@ -213,6 +220,18 @@ public final class VideoRenderer implements AutoCloseable {
         if (failure[0] != null) {
             throw failure[0];
         }
+    }
+
+    /**
+     * The lights of models without the corridor: the scene graph's defaults (an ambient of 0.4, a sun
+     * from the south-west, above, of 0.9 and a fill from the north-east of 0.35).
+     */
+    private static List<Light> defaultLights() {
+        return List.of(new com.jme3.light.AmbientLight(ColorRGBA.White.mult(0.4f)),
+                new com.jme3.light.DirectionalLight(new com.jme3.math.Vector3f(0.4f, -1f, -0.3f).normalizeLocal(),
+                        ColorRGBA.White.mult(0.9f)),
+                new com.jme3.light.DirectionalLight(new com.jme3.math.Vector3f(-0.5f, -0.4f, 0.6f).normalizeLocal(),
+                        ColorRGBA.White.mult(0.35f)));
     }
 
     /** Adds an ambient light of a strength 0..1 (grey). */

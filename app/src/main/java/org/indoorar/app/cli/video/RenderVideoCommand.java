@@ -92,7 +92,8 @@ public final class RenderVideoCommand implements Callable<Integer>, OpenGlComman
         boolean corridor;
 
         @Option(names = "--light", paramLabel = "E,N,H", converter = Vec3Converter.class,
-                description = "A point light at a world point (repeatable; 8 m reach)")
+                description = "A point light at a world point (repeatable; 8 m reach), beside the default lights of "
+                        + "the models (an ambient, a sun and a fill)")
         List<Vec3> lights = new ArrayList<>();
     }
 
