@@ -29,6 +29,14 @@ public final class JmeRecording {
     private JmeRecording() {
     }
 
+    /** Nanoseconds spent waiting for the GPU's frames in the last {@link #write} on this thread. */
+    private static final ThreadLocal<long[]> RENDER_NANOS = ThreadLocal.withInitial(() -> new long[1]);
+
+    /** Milliseconds spent waiting for rendered frames (drawing and reading back) in the last write on this thread. */
+    public static double lastRenderMs() {
+        return RENDER_NANOS.get()[0] / 1e6;
+    }
+
     /**
      * A pose as the pose CSV writes it: the centre rounded to the micrometre (the CSV's six
      * decimals), so that the truth file holds exactly the pose that was rendered.
@@ -89,10 +97,14 @@ public final class JmeRecording {
         Mat drawn = new Mat(ideal.height(), ideal.width(), CvType.CV_8UC3);
         Mat frame = lens == null ? drawn : new Mat(output.height(), output.width(), CvType.CV_8UC3);
         byte[] written = lens == null ? null : new byte[output.width() * output.height() * 3];
+        long[] renderNanos = RENDER_NANOS.get();
+        renderNanos[0] = 0;
         try {
             for (int i = 0; i < path.size(); i++) {
                 Pose p = asWritten(path.poses().get(i));
+                long t0 = System.nanoTime();
                 byte[] bgr = renderer.renderBgr(p);
+                renderNanos[0] += System.nanoTime() - t0;
                 drawn.put(0, 0, bgr);
                 if (lens != null) {
                     lens.apply(drawn, frame);

@@ -351,8 +351,9 @@ public final class RenderVideoCommand implements Callable<Integer>, OpenGlComman
         }
         double secs = (System.nanoTime() - t0) / 1e9;
         o.printf(Locale.ROOT, "wrote %s (%d frames, %dx%d, %.1f fps, %dx MSAA), %s, %s and %s in %.1f s "
-                        + "(%.1f frames/s)%n", out, written, k.width(), k.height(), fps, samples, truthFile, cameraFile,
-                markersFile, secs, written / secs);
+                        + "(%.1f frames/s; drawing and reading back %.0f ms a frame)%n", out, written, k.width(),
+                k.height(), fps, samples, truthFile, cameraFile, markersFile, secs, written / secs,
+                JmeRecording.lastRenderMs() / Math.max(1, written));
         o.flush();
         return ExitCodes.OK;
     }
