@@ -63,6 +63,11 @@ public final class Corridor {
 
     /** The corridor's markers as a v2 library (EPSG:32188, DICT_4X4_50). */
     public static MarkerLibrary library() {
+        return library(ArucoDictionary.DICT_4X4_50);
+    }
+
+    /** The corridor's markers, the same ids and poses, from another dictionary (every dictionary has ids 1 to 9). */
+    public static MarkerLibrary library(ArucoDictionary dictionary) {
         List<MarkerEntry> m = new ArrayList<>();
         Vec3 south = new Vec3(0, -1, 0);
         Vec3 north = new Vec3(0, 1, 0);
@@ -80,7 +85,7 @@ public final class Corridor {
             m.add(marker(id++, "east end wall N " + n, at(LENGTH - SHEET_OFFSET, n, MARKER_HEIGHT), new Vec3(-1, 0, 0),
                     up));
         }
-        return new MarkerLibrary(MarkerLibrary.DEFAULT_CRS, ArucoDictionary.DICT_4X4_50, m);
+        return new MarkerLibrary(MarkerLibrary.DEFAULT_CRS, dictionary, m);
     }
 
     private static MarkerEntry marker(int id, String caption, Vec3 location, Vec3 normal, Vec3 up) {

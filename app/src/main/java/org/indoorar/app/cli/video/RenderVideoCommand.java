@@ -117,6 +117,10 @@ public final class RenderVideoCommand implements Callable<Integer>, OpenGlComman
                     + "camera of --width, --height and --fov")
     Path camera;
 
+    @Option(names = "--dictionary", paramLabel = "NAME",
+            description = "With --scenario: the corridor's markers from another ArUco dictionary (e.g. DICT_6X6_250)")
+    String dictionary;
+
     @Option(names = "--barrel", paramLabel = "K1",
             description = "Give the ideal camera a radial distortion k1 (barrel when negative, e.g. -0.28)")
     Double barrel;
@@ -260,9 +264,18 @@ public final class RenderVideoCommand implements Callable<Integer>, OpenGlComman
             } catch (IllegalArgumentException e) {
                 throw new UserError("--scenario: " + e.getMessage());
             }
-            library = Corridor.library();
+            if (dictionary != null) {
+                library = Corridor.library(org.indoorar.config.library.ArucoDictionary.byName(dictionary)
+                        .orElseThrow(() -> new UserError("--dictionary: unknown dictionary '" + dictionary
+                                + "' (OpenCV's names, e.g. DICT_4X4_50, DICT_6X6_250)")));
+            } else {
+                library = Corridor.library();
+            }
             site = Corridor.siteFrame();
         } else {
+            if (dictionary != null) {
+                throw new UserError("--dictionary goes with --scenario (a library names its own dictionary)");
+            }
             library = MarkerLibraryXml.load(custom.library);
             List<Pose> poses = new ArrayList<>();
             for (TrackedPose p : PoseCsv.read(custom.path)) {

@@ -123,6 +123,10 @@ class RenderVideoCliTest {
                 dir.resolve("x.avi").toString());
         assertThat(r.exitCode()).isEqualTo(2);
         assertThat(r.err()).contains("--barrel: the lens distortion cannot be undone");
+        r = CliRun.of("render-video", "--scenario", "still-2m", "--dictionary", "DICT_9X9", "--out",
+                dir.resolve("x.avi").toString());
+        assertThat(r.exitCode()).isEqualTo(2);
+        assertThat(r.err()).contains("unknown dictionary 'DICT_9X9'");
         // a path CSV with a broken row: file, line and what
         Path path = dir.resolve("p.csv");
         Files.writeString(path, PoseCsv.HEADER + "\n0,0,1,1,2,x,1,0,0,0,\n");
