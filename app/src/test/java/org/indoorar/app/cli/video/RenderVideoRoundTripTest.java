@@ -79,6 +79,40 @@ class RenderVideoRoundTripTest {
     }
 
     @Test
+    void aTruthFileRenderedAgainAsAPathGivesTheSameFrames() throws Exception {
+        Path a = dir.resolve("a.avi");
+        CliRun r = renderOrSkip("render-video", "--scenario", "still-2m", "--frames", "2", "--out", a.toString(),
+                "--png", dir.resolve("png").toString(), "--png-every", "1");
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        CliRun again = CliRun.of("render-video", "--path", dir.resolve("a-truth.csv").toString(), "--library",
+                dir.resolve("a-markers.xml").toString(), "--corridor", "--out", dir.resolve("b.avi").toString(),
+                "--png", dir.resolve("png").toString(), "--png-every", "1");
+        assertThat(again.exitCode()).as(again.err()).isZero();
+        assertThat(PoseCsv.read(dir.resolve("b-truth.csv"))).hasSize(2);
+        for (int i = 0; i < 2; i++) {
+            java.awt.image.BufferedImage x = javax.imageio.ImageIO.read(dir.resolve("png/a-0000" + i + ".png").toFile());
+            java.awt.image.BufferedImage y = javax.imageio.ImageIO.read(dir.resolve("png/b-0000" + i + ".png").toFile());
+            int differ = 0;
+            int worst = 0;
+            for (int v = 0; v < x.getHeight(); v++) {
+                for (int u = 0; u < x.getWidth(); u++) {
+                    int p = x.getRGB(u, v);
+                    int q = y.getRGB(u, v);
+                    if (p != q) {
+                        differ++;
+                        for (int sh = 0; sh <= 16; sh += 8) {
+                            worst = Math.max(worst, Math.abs(((p >> sh) & 0xff) - ((q >> sh) & 0xff)));
+                        }
+                    }
+                }
+            }
+            // the CSV keeps nine decimals of the quaternion: a few edge pixels may move by a grey level
+            assertThat(differ).as("pixels that differ in frame %d", i).isLessThan(100);
+            assertThat(worst).as("largest difference, grey levels").isLessThanOrEqualTo(3);
+        }
+    }
+
+    @Test
     void stillCameraAtTwoMetresIsTrackedToAFewMillimetres() {
         double[] s = trackAndScore("still-2m", 12);
         assertThat(s[0]).as("frames tracked").isEqualTo(12);
