@@ -61,8 +61,8 @@ import picocli.CommandLine.Spec;
                         + "models and/or the corridor.",
                 "",
                 "Needs OpenGL: on a machine without a display, run it under Xvfb, for example:",
-                "  xvfb-run -a -s \"-screen 0 1280x1024x24\" indoorar render-video --scenario corridor-walk "
-                        + "--out walk.avi"})
+                "  xvfb-run -a -s \"-screen 0 1280x1024x24\" \\",
+                "      indoorar render-video --scenario corridor-walk --out walk.avi"})
 public final class RenderVideoCommand implements Callable<Integer>, OpenGlCommand {
 
     @Spec
@@ -128,17 +128,17 @@ public final class RenderVideoCommand implements Callable<Integer>, OpenGlComman
     @Option(names = "--no-distortion", description = "Draw the ideal pinhole even when --camera has lens distortion")
     boolean noDistortion;
 
-    @Option(names = "--width", defaultValue = "640", description = "Frame width (default ${DEFAULT-VALUE})")
+    @Option(names = "--width", defaultValue = "640", paramLabel = "W", description = "Frame width (default ${DEFAULT-VALUE})")
     int width;
 
-    @Option(names = "--height", defaultValue = "480", description = "Frame height (default ${DEFAULT-VALUE})")
+    @Option(names = "--height", defaultValue = "480", paramLabel = "H", description = "Frame height (default ${DEFAULT-VALUE})")
     int height;
 
     @Option(names = "--fov", defaultValue = "60", paramLabel = "DEG",
             description = "Horizontal field of view of the ideal camera, degrees (default ${DEFAULT-VALUE})")
     double fov;
 
-    @Option(names = "--fps", defaultValue = "30", description = "Frame rate (default ${DEFAULT-VALUE})")
+    @Option(names = "--fps", defaultValue = "30", paramLabel = "F", description = "Frame rate (default ${DEFAULT-VALUE})")
     double fps;
 
     @Option(names = "--frames", paramLabel = "N", description = "Render only the first N frames")
