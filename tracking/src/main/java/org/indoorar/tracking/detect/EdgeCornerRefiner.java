@@ -47,16 +47,34 @@ public final class EdgeCornerRefiner {
      * @param minContrast       the least difference (grey levels) between the black border and the white
      *                          margin for an edge to be fitted; default 20
      * @param passes            number of fit passes; default 2
+     * @param maxStrips         the most strips across an edge that one fit takes its pixels from: an edge
+     *                          longer than this (pixels, between its left-out ends) is sampled by this many
+     *                          strips one pixel wide, evenly spaced along it, instead of by every pixel of
+     *                          its band, so that a near marker costs no more than a far one; 0: every pixel
+     *                          of the band. Default {@link #DEFAULT_MAX_STRIPS}
      */
     public record Settings(double maxSearchPx, double maxSearchBitShare, double endMargin,
-                           double minContrast, int passes) {
-        public static final Settings DEFAULT = new Settings(3.0, 0.45, 0.08, 20, 2);
+                           double minContrast, int passes, int maxStrips) {
+        /** Strips per edge by default: the length of the edge of a marker about 25 pixels wide. */
+        public static final int DEFAULT_MAX_STRIPS = 20;
+        public static final Settings DEFAULT = new Settings(3.0, 0.45, 0.08, 20, 2, DEFAULT_MAX_STRIPS);
 
         public Settings {
             if (!(maxSearchPx > 0) || !(maxSearchBitShare > 0) || !(endMargin >= 0 && endMargin < 0.5)
-                    || !(minContrast >= 0) || passes < 1) {
+                    || !(minContrast >= 0) || passes < 1 || maxStrips < 0 || (maxStrips > 0 && maxStrips < 4)) {
                 throw new IllegalArgumentException("invalid edge refiner settings");
             }
+        }
+
+        /** With the default number of strips per edge. */
+        public Settings(double maxSearchPx, double maxSearchBitShare, double endMargin, double minContrast,
+                        int passes) {
+            this(maxSearchPx, maxSearchBitShare, endMargin, minContrast, passes, DEFAULT_MAX_STRIPS);
+        }
+
+        /** The same settings with another number of strips per edge (0: every pixel of the band). */
+        public Settings withMaxStrips(int strips) {
+            return new Settings(maxSearchPx, maxSearchBitShare, endMargin, minContrast, passes, strips);
         }
     }
 
@@ -232,41 +250,18 @@ public final class EdgeCornerRefiner {
         double sMax = len / 2 - settings.endMargin() * len;
         double mx = (ax + bx) / 2;
         double my = (ay + by) / 2;
-        // the band's pixels, within the patch (outside it every sample is NaN): however far an absurd
-        // lens model throws the raw ends, the scan stays the patch's size
-        int x0 = Math.max(patch.left(), (int) Math.floor(Math.min(rawAx, rawBx) - hw - 2));
-        int x1 = Math.min(patch.right(), (int) Math.ceil(Math.max(rawAx, rawBx) + hw + 2));
-        int y0 = Math.max(patch.top(), (int) Math.floor(Math.min(rawAy, rawBy) - hw - 2));
-        int y1 = Math.min(patch.bottom(), (int) Math.ceil(Math.max(rawAy, rawBy) + hw + 2));
-        if (x1 < x0 || y1 < y0) {
+        Band band = new Band();
+        int strips = settings.maxStrips();
+        if (strips > 0 && sMax - sMin > strips) {
+            bandStrips(patch, lens, band, mx, my, ux, uy, nx, ny, sMin, sMax, strips, hw);
+        } else if (!bandAll(patch, lens, band, mx, my, ux, uy, nx, ny, sMin, sMax, hw,
+                rawAx, rawAy, rawBx, rawBy)) {
             return null;
         }
-        int cap = (x1 - x0 + 1) * (y1 - y0 + 1);
-        double[] ss = new double[cap];
-        double[] ds = new double[cap];
-        double[] vs = new double[cap];
-        int m = 0;
-        double[] q = new double[2];
-        for (int y = y0; y <= y1; y++) {
-            for (int x = x0; x <= x1; x++) {
-                double v = patch.sample(x, y);
-                if (Double.isNaN(v)) {
-                    continue;
-                }
-                q[0] = x;
-                q[1] = y;
-                lens.undistort(q);
-                double s = (q[0] - mx) * ux + (q[1] - my) * uy;
-                double d = (q[0] - mx) * nx + (q[1] - my) * ny;
-                if (s < sMin || s > sMax || Math.abs(d) > hw) {
-                    continue;
-                }
-                ss[m] = s;
-                ds[m] = d;
-                vs[m] = v;
-                m++;
-            }
-        }
+        int m = band.m;
+        double[] ss = band.s;
+        double[] ds = band.d;
+        double[] vs = band.v;
         if (m < 12) {
             return null;
         }
@@ -373,6 +368,111 @@ public final class EdgeCornerRefiner {
         double la = sign * dy;
         double lb = -sign * dx;
         return new double[] {la, lb, la * px + lb * py, Math.sqrt(cost / m), Math.abs(par[0]) + Math.abs(par[1]) * len / 2};
+    }
+
+    /** The pixels an edge fit takes: position along the edge, distance across it, grey value. */
+    private static final class Band {
+        double[] s = new double[256];
+        double[] d = new double[256];
+        double[] v = new double[256];
+        int m;
+
+        void add(double si, double di, double vi) {
+            if (m == s.length) {
+                s = java.util.Arrays.copyOf(s, 2 * m);
+                d = java.util.Arrays.copyOf(d, 2 * m);
+                v = java.util.Arrays.copyOf(v, 2 * m);
+            }
+            s[m] = si;
+            d[m] = di;
+            v[m] = vi;
+            m++;
+        }
+    }
+
+    /**
+     * Every pixel of the band around an edge (along it from sMin to sMax, across it within hw), ideal
+     * pixels relative to the edge's middle; false when the band misses the patch.
+     */
+    private static boolean bandAll(GreyPatch patch, LensModel lens, Band band, double mx, double my, double ux,
+                                   double uy, double nx, double ny, double sMin, double sMax, double hw,
+                                   double rawAx, double rawAy, double rawBx, double rawBy) {
+        // within the patch (outside it every sample is NaN): however far an absurd lens model throws
+        // the raw ends, the scan stays the patch's size
+        int x0 = Math.max(patch.left(), (int) Math.floor(Math.min(rawAx, rawBx) - hw - 2));
+        int x1 = Math.min(patch.right(), (int) Math.ceil(Math.max(rawAx, rawBx) + hw + 2));
+        int y0 = Math.max(patch.top(), (int) Math.floor(Math.min(rawAy, rawBy) - hw - 2));
+        int y1 = Math.min(patch.bottom(), (int) Math.ceil(Math.max(rawAy, rawBy) + hw + 2));
+        if (x1 < x0 || y1 < y0) {
+            return false;
+        }
+        scan(patch, lens, band, x0, x1, y0, y1, mx, my, ux, uy, nx, ny, sMin, sMax, hw);
+        return true;
+    }
+
+    /**
+     * The band's pixels in {@code strips} strips one pixel wide across the edge, their middles evenly
+     * spaced from sMin to sMax: each pixel still enters at its own position, and the number of pixels
+     * no longer grows with the edge's length. A strip is scanned in the raw pixels around its ends
+     * (distorted back), so that its cost does not depend on the edge's direction either.
+     */
+    private static void bandStrips(GreyPatch patch, LensModel lens, Band band, double mx, double my, double ux,
+                                   double uy, double nx, double ny, double sMin, double sMax, int strips,
+                                   double hw) {
+        double step = (sMax - sMin) / strips;
+        double[] q = new double[2];
+        for (int j = 0; j < strips; j++) {
+            double sc = sMin + (j + 0.5) * step;
+            double minX = Double.MAX_VALUE;
+            double minY = Double.MAX_VALUE;
+            double maxX = -Double.MAX_VALUE;
+            double maxY = -Double.MAX_VALUE;
+            for (int corner = 0; corner < 4; corner++) {
+                double along = sc + ((corner & 1) == 0 ? -0.5 : 0.5);
+                double across = (corner & 2) == 0 ? -hw : hw;
+                q[0] = mx + along * ux + across * nx;
+                q[1] = my + along * uy + across * ny;
+                lens.distort(q);
+                minX = Math.min(minX, q[0]);
+                maxX = Math.max(maxX, q[0]);
+                minY = Math.min(minY, q[1]);
+                maxY = Math.max(maxY, q[1]);
+            }
+            int x0 = Math.max(patch.left(), (int) Math.floor(minX - 1));
+            int x1 = Math.min(patch.right(), (int) Math.ceil(maxX + 1));
+            int y0 = Math.max(patch.top(), (int) Math.floor(minY - 1));
+            int y1 = Math.min(patch.bottom(), (int) Math.ceil(maxY + 1));
+            if (x1 < x0 || y1 < y0 || (long) (x1 - x0 + 1) * (y1 - y0 + 1) > 4096) {
+                continue; // off the patch, or a lens model that throws the strip across the image
+            }
+            // half-open in s: strips one pixel apart share no pixel
+            scan(patch, lens, band, x0, x1, y0, y1, mx, my, ux, uy, nx, ny,
+                    Math.max(sMin, sc - 0.5), Math.min(sMax, Math.nextDown(sc + 0.5)), hw);
+        }
+    }
+
+    /** Adds the pixels of a raw-pixel box that lie in the band, s in [sMin, sMax] and |d| <= hw. */
+    private static void scan(GreyPatch patch, LensModel lens, Band band, int x0, int x1, int y0, int y1, double mx,
+                             double my, double ux, double uy, double nx, double ny, double sMin, double sMax,
+                             double hw) {
+        double[] q = new double[2];
+        for (int y = y0; y <= y1; y++) {
+            for (int x = x0; x <= x1; x++) {
+                double v = patch.sampleAt(x, y);
+                if (Double.isNaN(v)) {
+                    continue;
+                }
+                q[0] = x;
+                q[1] = y;
+                lens.undistort(q);
+                double s = (q[0] - mx) * ux + (q[1] - my) * uy;
+                double d = (q[0] - mx) * nx + (q[1] - my) * ny;
+                if (s < sMin || s > sMax || Math.abs(d) > hw) {
+                    continue;
+                }
+                band.add(s, d, v);
+            }
+        }
     }
 
     private static final double INV_SQRT_2PI = 1 / Math.sqrt(2 * Math.PI);
