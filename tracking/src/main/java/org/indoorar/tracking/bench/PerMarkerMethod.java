@@ -27,6 +27,7 @@ final class PerMarkerMethod implements TrackingMethod {
             new MarkerPoseEstimator.Settings(1e9, 3, 0.15, 0));
     private StageTimes last = StageTimes.ZERO;
     private List<MarkerDetection> lastDetections = List.of();
+    private List<Integer> lastPoseIds = List.of();
 
     PerMarkerMethod(String name, MarkerLibrary lib, CameraIntrinsics k, CornerRefinement r) {
         this.name = name;
@@ -49,14 +50,19 @@ final class PerMarkerMethod implements TrackingMethod {
         lastDetections = ds;
         long t1 = System.nanoTime();
         List<Pose> out = new ArrayList<>();
+        List<Integer> ids = new ArrayList<>();
         for (MarkerDetection d : ds) {
             Optional<MarkerEntry> m = lib.byId(d.markerId());
             if (m.isEmpty()) {
                 continue;
             }
             Optional<MarkerPose> p = estimator.estimate(d, m.get().sideMetres(), k);
-            p.ifPresent(mp -> out.add(m.get().userInWorld(mp.matrix(), lib.trackingScale())));
+            if (p.isPresent()) {
+                out.add(m.get().userInWorld(p.get().matrix(), lib.trackingScale()));
+                ids.add(d.markerId());
+            }
         }
+        lastPoseIds = ids;
         long t2 = System.nanoTime();
         last = new StageTimes((t1 - t0) / 1e6, 0, 0, (t2 - t1) / 1e6, 0, 0);
         return out;
@@ -70,6 +76,11 @@ final class PerMarkerMethod implements TrackingMethod {
     @Override
     public List<MarkerDetection> lastDetections() {
         return lastDetections;
+    }
+
+    /** The marker id of each pose of the last frame, in the order of {@link #poses}. */
+    List<Integer> lastPoseIds() {
+        return lastPoseIds;
     }
 
     @Override

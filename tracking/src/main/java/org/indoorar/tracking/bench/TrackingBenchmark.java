@@ -1,7 +1,11 @@
 package org.indoorar.tracking.bench;
 
 import java.io.PrintStream;
+import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import org.indoorar.tracking.camera.CameraIntrinsics;
 import java.util.List;
 import org.indoorar.tracking.OpenCvNatives;
 import org.indoorar.tracking.engine.TrackingPipeline;
@@ -35,16 +39,41 @@ import org.indoorar.tracking.synth.Scenarios;
  */
 public final class TrackingBenchmark {
 
-    /** What to run; small numbers keep a development run short. */
+    /**
+     * What to run; small numbers keep a development run short.
+     *
+     * @param synthetic     run the synthetic renderer's tables (timing at the far end, sweep, corridor walk,
+     *                      false detections, still camera) and the whole run of its corridor walk
+     * @param recordings    recordings ({@code NAME.avi} beside its truth, camera and library) to run whole
+     * @param photoDirs     folders of the OpenCV tutorial's photos with their reference poses ({@link PhotoTable})
+     * @param warmUpFrames  frames of each whole run played twice, untimed, before it is timed
+     * @param edgeCost      measure the edge fit per marker by side length ({@link EdgeCostTable})
+     */
     public record Options(int timingFrames, int framesPerView, int jitterFrames, double corridorSeconds,
-                          boolean includeAprilTag, List<int[]> resolutions) {
+                          boolean includeAprilTag, List<int[]> resolutions, boolean synthetic, List<Path> recordings,
+                          List<Path> photoDirs, int warmUpFrames, boolean edgeCost) {
         public static final Options DEFAULT = new Options(60, 6, 90, 5.0, true,
                 List.of(new int[] {640, 480}, new int[] {1280, 720}, new int[] {1920, 1080}));
+
+        /** The synthetic tables only, without the edge-cost table. */
+        public Options(int timingFrames, int framesPerView, int jitterFrames, double corridorSeconds,
+                       boolean includeAprilTag, List<int[]> resolutions) {
+            this(timingFrames, framesPerView, jitterFrames, corridorSeconds, includeAprilTag, resolutions, true,
+                    List.of(), List.of(), 150, false);
+        }
     }
 
     /** All the figures of one run. */
     public record Report(List<TimingTable.Row> timing, List<AccuracyTable.Row> accuracy, List<JitterTable.Row> jitter,
-                         List<FalseDetectionTable.Row> falseDetections, List<MarkerSizeTable.Row> corridorSizes) {
+                         List<FalseDetectionTable.Row> falseDetections, List<MarkerSizeTable.Row> corridorSizes,
+                         List<WholeRunTable.Result> wholeRuns, List<EdgeCostTable.Row> edgeCost,
+                         Map<String, List<PhotoTable.Row>> photos) {
+
+        /** The synthetic tables only. */
+        public Report(List<TimingTable.Row> timing, List<AccuracyTable.Row> accuracy, List<JitterTable.Row> jitter,
+                      List<FalseDetectionTable.Row> falseDetections, List<MarkerSizeTable.Row> corridorSizes) {
+            this(timing, accuracy, jitter, falseDetections, corridorSizes, List.of(), List.of(), Map.of());
+        }
     }
 
     private final Options options;
@@ -64,33 +93,68 @@ public final class TrackingBenchmark {
     }
 
     public Report run() {
-        TimingTable timingTable = new TimingTable(options.timingFrames(), options.includeAprilTag(), warmUpSeconds,
-                progress);
         List<TimingTable.Row> timing = new ArrayList<>();
-        for (int[] res : options.resolutions()) {
-            timing.addAll(timingTable.measure(res[0], res[1]));
-        }
-        AccuracyTable accuracyTable = new AccuracyTable(options.includeAprilTag(), progress);
+        List<AccuracyTable.Row> accuracy = new ArrayList<>();
         List<FalseDetectionTable.Row> falses = new ArrayList<>();
-        List<AccuracyTable.Row> accuracy = new ArrayList<>(accuracyTable.measure(
-                Scenarios.distanceSweep(options.framesPerView(), 30, 5), "sweep", true, falses));
-        Scenarios.Scenario corridor = Scenarios.corridorWalk(options.corridorSeconds(), 30, 7);
-        accuracy.addAll(accuracyTable.measure(corridor, "corridor", false, falses));
-        accuracyTable.measure(ClutterWalk.of(options.corridorSeconds(), 30), "clutter", false, falses);
-        List<MarkerSizeTable.Row> sizes = MarkerSizeTable.measure(corridor);
-        List<JitterTable.Row> jitter = new JitterTable(options.jitterFrames(), options.includeAprilTag(), progress)
-                .measure(2.0);
-        return new Report(timing, accuracy, jitter, falses, sizes);
+        List<MarkerSizeTable.Row> sizes = new ArrayList<>();
+        List<JitterTable.Row> jitter = new ArrayList<>();
+        List<WholeRunTable.Result> runs = new ArrayList<>();
+        WholeRunTable whole = new WholeRunTable(options.warmUpFrames(), progress);
+        if (options.synthetic()) {
+            TimingTable timingTable = new TimingTable(options.timingFrames(), options.includeAprilTag(), warmUpSeconds,
+                    progress);
+            for (int[] res : options.resolutions()) {
+                timing.addAll(timingTable.measure(res[0], res[1]));
+            }
+            AccuracyTable accuracyTable = new AccuracyTable(options.includeAprilTag(), progress);
+            accuracy.addAll(accuracyTable.measure(
+                    Scenarios.distanceSweep(options.framesPerView(), 30, 5), "sweep", true, falses));
+            Scenarios.Scenario corridor = Scenarios.corridorWalk(options.corridorSeconds(), 30, 7);
+            accuracy.addAll(accuracyTable.measure(corridor, "corridor", false, falses));
+            accuracyTable.measure(ClutterWalk.of(options.corridorSeconds(), 30), "clutter", false, falses);
+            sizes.addAll(MarkerSizeTable.measure(corridor));
+            jitter.addAll(new JitterTable(options.jitterFrames(), options.includeAprilTag(), progress).measure(2.0));
+            try (SyntheticRunSource src = new SyntheticRunSource(SYNTHETIC_WALK, corridor,
+                    CameraIntrinsics.ideal(640, 480, BenchFrames.FOV), Integer.MAX_VALUE, progress)) {
+                runs.add(whole.measure(src));
+            }
+        }
+        for (Path avi : options.recordings()) {
+            try (RecordingSource src = RecordingSource.open(avi)) {
+                runs.add(whole.measure(src));
+            }
+        }
+        Map<String, List<PhotoTable.Row>> photos = new LinkedHashMap<>();
+        for (Path dir : options.photoDirs()) {
+            photos.put(dir.getFileName() == null ? dir.toString() : dir.getFileName().toString(),
+                    new PhotoTable(progress).measure(dir));
+        }
+        List<EdgeCostTable.Row> edge = options.edgeCost()
+                ? new EdgeCostTable(12, progress).measure(EdgeCostTable.SIDES) : List.of();
+        return new Report(timing, accuracy, jitter, falses, sizes, runs, edge, photos);
     }
 
-    /** The report as Markdown tables. */
+    /** The name of the synthetic corridor walk's whole run in the tables. */
+    static final String SYNTHETIC_WALK = "synthetic corridor walk";
+
+    /** The report as Markdown tables, source by source. */
     public static String markdown(Report r) {
         StringBuilder sb = new StringBuilder();
-        TimingTable.markdown(sb, r.timing());
-        AccuracyTable.markdown(sb, r.accuracy());
-        MarkerSizeTable.markdown(sb, r.corridorSizes());
-        FalseDetectionTable.markdown(sb, r.falseDetections());
-        JitterTable.markdown(sb, r.jitter());
+        if (!r.timing().isEmpty() || !r.accuracy().isEmpty()) {
+            sb.append("#### Source: the project's synthetic renderer\n\n");
+            TimingTable.markdown(sb, r.timing());
+            AccuracyTable.markdown(sb, r.accuracy());
+            MarkerSizeTable.markdown(sb, r.corridorSizes());
+            FalseDetectionTable.markdown(sb, r.falseDetections());
+            JitterTable.markdown(sb, r.jitter());
+        }
+        for (WholeRunTable.Result w : r.wholeRuns()) {
+            WholeRunTable.markdown(sb, w);
+        }
+        for (Map.Entry<String, List<PhotoTable.Row>> p : r.photos().entrySet()) {
+            PhotoTable.markdown(sb, p.getKey(), p.getValue());
+        }
+        EdgeCostTable.markdown(sb, r.edgeCost());
         return sb.toString();
     }
 }

@@ -1,6 +1,10 @@
 package org.indoorar.app.cli.bench;
 
+import java.io.IOException;
 import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
@@ -14,13 +18,17 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar bench tracking}: the tracker's stage times, accuracy by distance and still-camera jitter. */
 @Command(name = "tracking", mixinStandardHelpOptions = true,
-        description = {"Time and measure the tracker on synthetic video with exact ground truth.",
+        description = {"Time and measure the tracker, source by source, beside plain OpenCV.",
                 "",
-                "The video shows 200 mm DICT_4X4_50 markers through a 60 degree view, with a blur of 0.7 px, "
-                        + "noise 3 and JPEG quality 95. Measured beside plain OpenCV in the same run: milliseconds "
-                        + "per frame of each stage at each resolution; accuracy by distance (detection rate, "
-                        + "median and 95th percentile position error, median rotation error) on a distance sweep "
-                        + "and on a corridor walk; the RMS jitter of a still camera at 2 m.",
+                "Sources: the project's synthetic renderer (200 mm DICT_4X4_50 markers through a 60 degree view, "
+                        + "blur 0.7 px, noise 3, JPEG quality 95: stage times at each resolution, accuracy on a "
+                        + "distance sweep and a corridor walk, false detections, still-camera jitter, and the "
+                        + "walk run whole); recordings (--recording, --recordings: NAME.avi with NAME-truth.csv, "
+                        + "NAME-camera.yml and NAME-markers.xml beside it), each run whole: time per frame of "
+                        + "each stage (mean, median, p95) against plain OpenCV on the same frames and their ratio, "
+                        + "time and accuracy by distance, jitter of every still segment; photo folders (--photos: "
+                        + "OpenCV's ArUco tutorial photos with reference_poses_opencv4.10.json): agreement of "
+                        + "corners and poses with the reference. Then the edge fit's cost per marker by side length.",
                 "",
                 "Prints Markdown tables on stdout, progress on stderr."})
 public final class TrackingBenchCommand implements Callable<Integer> {
@@ -51,6 +59,46 @@ public final class TrackingBenchCommand implements Callable<Integer> {
             description = {"Resolutions to time, separated by commas.", "Default: ${DEFAULT-VALUE}."})
     List<String> resolutions;
 
+    @Option(names = "--no-synthetic", description = "Leave out the synthetic renderer's tables")
+    boolean noSynthetic;
+
+    @Option(names = "--recording", paramLabel = "FILE.avi",
+            description = "A recording to run whole (NAME-truth.csv, NAME-camera.yml, NAME-markers.xml beside it);"
+                    + " repeatable")
+    List<Path> recordings = new ArrayList<>();
+
+    @Option(names = "--recordings", paramLabel = "DIR",
+            description = "Every recording of a folder (each NAME.avi with a NAME-truth.csv beside it)")
+    Path recordingsDir;
+
+    @Option(names = "--photos", paramLabel = "DIR",
+            description = "A folder of OpenCV's ArUco tutorial photos with their reference poses; repeatable")
+    List<Path> photos = new ArrayList<>();
+
+    @Option(names = "--warm-up-frames", defaultValue = "150", paramLabel = "N",
+            description = "Frames of each whole run played twice, untimed, before it is timed (default ${DEFAULT-VALUE})")
+    int warmUpFrames;
+
+    @Option(names = "--no-edge-cost", description = "Leave out the edge fit's cost by marker size")
+    boolean noEdgeCost;
+
+    /** The recordings of a folder: every NAME.avi with its NAME-truth.csv, by name. */
+    static List<Path> recordingsIn(Path dir) {
+        if (!Files.isDirectory(dir)) {
+            throw new UserError("--recordings: " + dir + " is not a folder");
+        }
+        try (Stream<Path> files = Files.list(dir)) {
+            return files.filter(f -> f.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".avi"))
+                    .filter(f -> {
+                        String n = f.getFileName().toString();
+                        return Files.isRegularFile(f.resolveSibling(n.substring(0, n.length() - 4) + "-truth.csv"));
+                    })
+                    .sorted().toList();
+        } catch (IOException e) {
+            throw new UserError("--recordings: cannot list " + dir + ": " + e.getMessage());
+        }
+    }
+
     @Override
     public Integer call() {
         if (timingFrames < 1 || framesPerView < 1 || jitterFrames < 2) {
@@ -73,19 +121,54 @@ public final class TrackingBenchCommand implements Callable<Integer> {
                 throw new UserError("--resolutions: \"" + r + "\" is not WIDTHxHEIGHT, e.g. 1280x720");
             }
         }
+        if (warmUpFrames < 0) {
+            throw new UserError("--warm-up-frames must be 0 or more, got " + warmUpFrames);
+        }
+        List<Path> runs = new ArrayList<>(recordings);
+        if (recordingsDir != null) {
+            List<Path> found = recordingsIn(recordingsDir);
+            if (found.isEmpty()) {
+                throw new UserError("--recordings: no NAME.avi with a NAME-truth.csv in " + recordingsDir);
+            }
+            runs.addAll(found);
+        }
+        for (Path p : photos) {
+            if (!Files.isDirectory(p)) {
+                throw new UserError("--photos: " + p + " is not a folder");
+            }
+        }
+        if (noSynthetic && runs.isEmpty() && photos.isEmpty() && noEdgeCost) {
+            throw new UserError("nothing to run: --no-synthetic and --no-edge-cost without --recording, --recordings"
+                    + " or --photos");
+        }
         PrintStream progress = System.err;
         TrackingBenchmark.Report report = new TrackingBenchmark(new TrackingBenchmark.Options(timingFrames,
-                framesPerView, jitterFrames, corridorSeconds, !noAprilTag, res), progress).run();
+                framesPerView, jitterFrames, corridorSeconds, !noAprilTag, res, !noSynthetic, runs, photos,
+                warmUpFrames, !noEdgeCost), progress).run();
+        spec.commandLine().getOut().println("`" + commandLine() + "`");
+        spec.commandLine().getOut().println();
         spec.commandLine().getOut().println(machine());
         spec.commandLine().getOut().println(TrackingBenchmark.markdown(report));
         spec.commandLine().getOut().flush();
         return 0;
     }
 
+    /** The command as typed (its options), for the tables' heading. */
+    private String commandLine() {
+        StringBuilder sb = new StringBuilder("indoorar");
+        for (String a : spec.commandLine().getParseResult().originalArgs()) {
+            sb.append(' ').append(a.contains(" ") ? "\"" + a + "\"" : a);
+        }
+        return sb.toString();
+    }
+
     private static String machine() {
         Runtime rt = Runtime.getRuntime();
-        return String.format(Locale.ROOT, "Machine: %d cores, %s %s, Java %s, max heap %d MB.%n",
+        double load = java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
+        return String.format(Locale.ROOT, "Machine: %d cores, %s %s, Java %s, max heap %d MB; load average %.2f at"
+                        + " the end; %s UTC.%n",
                 rt.availableProcessors(), System.getProperty("os.name"), System.getProperty("os.arch"),
-                System.getProperty("java.version"), rt.maxMemory() / (1024 * 1024));
+                System.getProperty("java.version"), rt.maxMemory() / (1024 * 1024), load,
+                java.time.LocalDate.now(java.time.ZoneOffset.UTC));
     }
 }
