@@ -42,7 +42,7 @@ class TrackingBenchmarkTest {
                 .containsExactly("indoorar (smoothed)", "indoorar (raw)", "opencv-none", "opencv-subpix");
 
         String md = TrackingBenchmark.markdown(r);
-        assertThat(md).startsWith("Stage times, milliseconds per frame")
+        assertThat(md).startsWith("#### Source: the project's synthetic renderer\n\nStage times, milliseconds per frame")
                 .contains("\nAccuracy, distance sweep (two markers 0.5 m apart;")
                 .contains("\nAccuracy, corridor walk (two markers 1.2 m apart,")
                 .contains("\n(Unsmoothed. Per-marker methods count each marker's pose as one sample.)\n")
