@@ -68,9 +68,9 @@ public final class WholeRunTable {
     static final double[] BINS = {0.5, 1, 1.5, 2, 2.5, 3, 4, 5, 6, 7, 8, 10};
     /** A still segment has at least this many frames ... */
     static final int STILL_MIN_FRAMES = 20;
-    /** ... whose true camera moves less than this from one to the next, mm and degrees. */
-    static final double STILL_STEP_MM = 0.05;
-    static final double STILL_STEP_DEG = 0.005;
+    /** ... whose true camera stays within this of its first pose, mm and degrees (a hand-held camera trembles). */
+    static final double STILL_RADIUS_MM = 5;
+    static final double STILL_DEG = 0.5;
 
     private static final String TRACKER = "indoorar";
     private static final String RAW = "indoorar (raw)";
@@ -166,7 +166,7 @@ public final class WholeRunTable {
                 acc.addAll(accuracy(e.getKey(), e.getValue(), truth, distance));
             }
             List<Still> stills = new ArrayList<>();
-            for (int[] seg : stillSegments(truth, STILL_MIN_FRAMES, STILL_STEP_MM, STILL_STEP_DEG)) {
+            for (int[] seg : stillSegments(truth, STILL_MIN_FRAMES, STILL_RADIUS_MM, STILL_DEG)) {
                 for (Map.Entry<String, List<List<Pose>>> e : posesBy.entrySet()) {
                     stills.add(still(e.getKey(), e.getValue(), e.getKey().equals(OPENCV) ? plainIds : null, truth,
                             distance, seg));
@@ -310,46 +310,53 @@ public final class WholeRunTable {
     }
 
     /**
-     * The still segments of a truth: runs of at least {@code minFrames} frames, each true pose within
-     * {@code stepMm} and {@code stepDeg} of the one before; {first, last} frame indices.
+     * The still segments of a truth: runs of at least {@code minFrames} frames whose true poses all lie
+     * within {@code radiusMm} and {@code maxDeg} of the run's first (a hand-held camera trembles: the
+     * truth follows it); {first, last} frame indices, in order, not overlapping.
      */
-    static List<int[]> stillSegments(List<Pose> truth, int minFrames, double stepMm, double stepDeg) {
+    static List<int[]> stillSegments(List<Pose> truth, int minFrames, double radiusMm, double maxDeg) {
         List<int[]> out = new ArrayList<>();
-        int start = -1;
-        for (int i = 0; i <= truth.size(); i++) {
-            boolean still = i < truth.size() && i > 0 && truth.get(i) != null && truth.get(i - 1) != null
-                    && truth.get(i).position().distance(truth.get(i - 1).position()) * 1000 < stepMm
-                    && Math.toDegrees(truth.get(i).rotation().angleTo(truth.get(i - 1).rotation())) < stepDeg;
-            if (still) {
-                if (start < 0) {
-                    start = i - 1;
-                }
+        int i = 0;
+        while (i < truth.size()) {
+            Pose first = truth.get(i);
+            if (first == null) {
+                i++;
+                continue;
+            }
+            int j = i + 1;
+            while (j < truth.size() && truth.get(j) != null
+                    && truth.get(j).position().distance(first.position()) * 1000 <= radiusMm
+                    && Math.toDegrees(truth.get(j).rotation().angleTo(first.rotation())) <= maxDeg) {
+                j++;
+            }
+            if (j - i >= minFrames) {
+                out.add(new int[] {i, j - 1});
+                i = j;
             } else {
-                if (start >= 0 && i - start >= minFrames) {
-                    out.add(new int[] {start, i - 1});
-                }
-                start = -1;
+                i++;
             }
         }
         return out;
     }
 
     /**
-     * RMS distance of positions from their mean, and distance of the mean from the truth (metres in,
-     * millimetres out): {rms, bias}; NaN for none.
+     * The jitter of tracked positions against their true positions (metres in, millimetres out): the RMS
+     * of the errors (tracked minus true) about their mean, and the length of that mean (the bias):
+     * {rms, bias}; NaN for none. For a camera held exactly still this is the RMS of the positions about
+     * their mean.
      */
-    static double[] jitter(List<Vec3> positions, Vec3 truth) {
+    static double[] jitter(List<Vec3> positions, List<Vec3> truths) {
         if (positions.isEmpty()) {
             return new double[] {Double.NaN, Double.NaN};
         }
         Vec3 mean = Vec3.ZERO;
-        for (Vec3 p : positions) {
-            mean = mean.plus(p.minus(truth));
+        for (int i = 0; i < positions.size(); i++) {
+            mean = mean.plus(positions.get(i).minus(truths.get(i)));
         }
         mean = mean.times(1.0 / positions.size());
         double ss = 0;
-        for (Vec3 p : positions) {
-            Vec3 d = p.minus(truth).minus(mean);
+        for (int i = 0; i < positions.size(); i++) {
+            Vec3 d = positions.get(i).minus(truths.get(i)).minus(mean);
             ss += d.dot(d);
         }
         return new double[] {Math.sqrt(ss / positions.size()) * 1000, mean.length() * 1000};
@@ -378,6 +385,7 @@ public final class WholeRunTable {
             }
         }
         List<Vec3> ps = new ArrayList<>();
+        List<Vec3> ts = new ArrayList<>();
         List<Double> errs = new ArrayList<>();
         for (int i = seg[0]; i <= seg[1]; i++) {
             List<Pose> p = poses.get(i);
@@ -390,12 +398,13 @@ public final class WholeRunTable {
             }
             if (chosen != null) {
                 ps.add(chosen.position());
+                ts.add(truth.get(i).position());
                 errs.add(chosen.position().distance(truth.get(i).position()) * 1000);
             }
         }
         // the smoothed tracker settles during the first second of the segment: leave it out when there is more
-        List<Vec3> used = method.equals(TRACKER) && ps.size() > 60 ? ps.subList(30, ps.size()) : ps;
-        double[] j = jitter(used, truth.get(seg[0]).position());
+        int skip = method.equals(TRACKER) && ps.size() > 60 ? 30 : 0;
+        double[] j = jitter(ps.subList(skip, ps.size()), ts.subList(skip, ts.size()));
         double[] e = errs.stream().mapToDouble(Double::doubleValue).sorted().toArray();
         return new Still(method + (use != null ? " (marker " + use + ")" : ""), seg[0], seg[1], distance[seg[0]],
                 ps.size(), j[0], j[1], BenchFrames.percentile(e, 0.5));
@@ -432,8 +441,9 @@ public final class WholeRunTable {
             sb.append("\nNo still segment in the truth.\n");
             return;
         }
-        sb.append(String.format(Locale.ROOT, "%nStill segments of the truth (at least %d frames; RMS distance of the"
-                + " positions from their mean, bias = distance of the mean from the truth):%n%n", STILL_MIN_FRAMES));
+        sb.append(String.format(Locale.ROOT, "%nStill segments of the truth (at least %d frames within %.0f mm and"
+                + " %.1f degrees of the first; jitter = RMS of the errors, tracked minus true, about their mean;"
+                + " bias = length of that mean):%n%n", STILL_MIN_FRAMES, STILL_RADIUS_MM, STILL_DEG));
         sb.append("| frames | distance m | method | with a pose | RMS jitter mm | bias mm | median error mm |\n"
                 + "|---|---:|---|---:|---:|---:|---:|\n");
         for (Still s : r.stills()) {

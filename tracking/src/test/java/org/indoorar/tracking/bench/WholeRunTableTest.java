@@ -45,42 +45,48 @@ class WholeRunTableTest {
     }
 
     @Test
-    void stillSegmentsAreTheRunsOfUnmovingTruth() {
+    void stillSegmentsAreTheRunsOfTruthNearTheirFirstPose() {
         List<Pose> truth = new ArrayList<>();
         for (int i = 0; i < 5; i++) {
             truth.add(at(i * 0.01, 0, 0)); // moving 10 mm a frame
         }
         for (int i = 0; i < 25; i++) {
-            truth.add(at(0.05, 0, 0)); // frames 5..29 still (frame 4 is 10 mm before: not part of it)
+            truth.add(at(0.05 + 0.002 * Math.sin(i), 0, 0)); // frames 5..29 tremble within 2 mm
         }
         truth.add(null); // no truth for frame 30
         for (int i = 0; i < 10; i++) {
             truth.add(at(1, 0, 0)); // still, but too short
         }
         truth.add(at(2, 0, 0));
-        List<int[]> segs = WholeRunTable.stillSegments(truth, 20, 0.05, 0.005);
+        List<int[]> segs = WholeRunTable.stillSegments(truth, 20, 5, 0.5);
         assertThat(segs).hasSize(1);
         assertThat(segs.get(0)).containsExactly(5, 29);
-        // a turn of 0.01 degrees a frame is not still
+        // a slow turn of 0.011 degrees a frame: 0.5 degrees from the first after 45.5 frames
         List<Pose> turning = new ArrayList<>();
-        for (int i = 0; i < 30; i++) {
-            double a = Math.toRadians(0.01 * i) / 2;
+        for (int i = 0; i < 120; i++) {
+            double a = Math.toRadians(0.011 * i) / 2;
             turning.add(new Pose(Vec3.ZERO, new Quat(Math.cos(a), 0, 0, Math.sin(a))));
         }
-        assertThat(WholeRunTable.stillSegments(turning, 20, 0.05, 0.005)).isEmpty();
-        assertThat(WholeRunTable.stillSegments(turning, 20, 0.05, 0.02)).hasSize(1);
+        List<int[]> turns = WholeRunTable.stillSegments(turning, 20, 5, 0.5);
+        assertThat(turns).hasSize(3);
+        assertThat(turns.get(0)).containsExactly(0, 45);
+        assertThat(turns.get(1)).containsExactly(46, 91);
+        assertThat(turns.get(2)).containsExactly(92, 119);
+        assertThat(WholeRunTable.stillSegments(turning, 20, 5, 0.1)).isEmpty(); // 10 frames each
     }
 
     @Test
-    void jitterIsTheRmsAboutTheMeanAndBiasTheMeanOffTheTruth() {
-        Vec3 truth = new Vec3(300_000, 5_000_000, 30); // world coordinates: the differences must stay exact
-        List<Vec3> ps = List.of(truth.plus(new Vec3(0.003, 0.001, 0)), truth.plus(new Vec3(0.001, 0.001, 0)),
-                truth.plus(new Vec3(0.002, 0.001, 0.001)), truth.plus(new Vec3(0.002, 0.001, -0.001)));
-        double[] j = WholeRunTable.jitter(ps, truth);
-        // mean offset (2, 1, 0) mm; deviations 1, 1, 1, 1 mm
+    void jitterIsTheRmsOfTheErrorsAboutTheirMeanAndBiasTheirMean() {
+        Vec3 t0 = new Vec3(300_000, 5_000_000, 30); // world coordinates: the differences must stay exact
+        Vec3 t1 = t0.plus(new Vec3(0.0005, 0, 0)); // the true camera trembles: half a millimetre
+        List<Vec3> truths = List.of(t0, t1, t0, t1);
+        List<Vec3> ps = List.of(t0.plus(new Vec3(0.003, 0.001, 0)), t1.plus(new Vec3(0.001, 0.001, 0)),
+                t0.plus(new Vec3(0.002, 0.001, 0.001)), t1.plus(new Vec3(0.002, 0.001, -0.001)));
+        double[] j = WholeRunTable.jitter(ps, truths);
+        // mean error (2, 1, 0) mm; deviations 1, 1, 1, 1 mm
         assertThat(j[0]).isCloseTo(1.0, within(1e-6));
         assertThat(j[1]).isCloseTo(Math.sqrt(5), within(1e-6));
-        assertThat(WholeRunTable.jitter(List.of(), truth)[0]).isNaN();
+        assertThat(WholeRunTable.jitter(List.of(), List.of())[0]).isNaN();
     }
 
     @Test
