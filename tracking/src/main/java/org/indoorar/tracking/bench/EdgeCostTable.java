@@ -28,27 +28,35 @@ import org.opencv.core.Mat;
 public final class EdgeCostTable {
 
     /** One row: a side length, the markers timed, and per fit its mean milliseconds and corner error. */
-    public record Row(double sidePx, int markers, double stripsMs, double everyPixelMs, double stripsErrPx,
-                      double everyPixelErrPx) {
+    public record Row(int strips, double sidePx, int markers, double stripsMs, double everyPixelMs, double stripsErrPx,
+                      double everyPixelErrPx, double frameStripsMs, double frameEveryPixelMs) {
     }
 
     /** The side lengths measured by default, pixels. */
     public static final double[] SIDES = {20, 40, 80, 150, 300};
 
     private static final int WARM_UP_ROUNDS = 30;
+    private static final java.lang.management.ThreadMXBean CPU = java.lang.management.ManagementFactory.getThreadMXBean();
     private static final int TIMED_ROUNDS = 20;
 
     private final int frames;
+    private final int strips;
     private final PrintStream progress;
 
-    EdgeCostTable(int frames, PrintStream progress) {
+    /** @param strips the strips per edge of the "strips" fit ({@link EdgeCornerRefiner.Settings#DEFAULT_MAX_STRIPS}) */
+    EdgeCostTable(int frames, int strips, PrintStream progress) {
         this.frames = frames;
+        this.strips = strips;
         this.progress = progress;
+    }
+
+    EdgeCostTable(int frames, PrintStream progress) {
+        this(frames, EdgeCornerRefiner.Settings.DEFAULT_MAX_STRIPS, progress);
     }
 
     List<Row> measure(double[] sides) {
         CameraIntrinsics k = CameraIntrinsics.ideal(640, 480, BenchFrames.FOV);
-        EdgeCornerRefiner strips = new EdgeCornerRefiner(EdgeCornerRefiner.Settings.DEFAULT);
+        EdgeCornerRefiner strips = new EdgeCornerRefiner(EdgeCornerRefiner.Settings.DEFAULT.withMaxStrips(this.strips));
         EdgeCornerRefiner every = new EdgeCornerRefiner(EdgeCornerRefiner.Settings.DEFAULT.withMaxStrips(0));
         MarkerEntry marker = Scenarios.markerPair(1.2).get(0);
         MarkerLibrary lib = new MarkerLibrary(MarkerLibrary.DEFAULT_CRS, Scenarios.markerPair(1.2).dictionary(),
@@ -76,7 +84,8 @@ public final class EdgeCostTable {
                 }
                 BenchFrames.release(samples);
                 if (rough.isEmpty()) {
-                    rows.add(new Row(side, 0, Double.NaN, Double.NaN, Double.NaN, Double.NaN));
+                    rows.add(new Row(this.strips, side, 0, Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN,
+                            Double.NaN));
                     continue;
                 }
                 for (int r = 0; r < WARM_UP_ROUNDS; r++) {
@@ -85,18 +94,22 @@ public final class EdgeCostTable {
                         every.refine(greys.get(i), rough.get(i), bits, k);
                     }
                 }
+                // thread CPU time, each fit over every marker in turn: less sensitive than the wall clock
+                // to other processes on the machine
                 long nsStrips = 0;
                 long nsEvery = 0;
                 for (int r = 0; r < TIMED_ROUNDS; r++) {
+                    long t0 = CPU.getCurrentThreadCpuTime();
                     for (int i = 0; i < rough.size(); i++) {
-                        long t0 = System.nanoTime();
                         strips.refine(greys.get(i), rough.get(i), bits, k);
-                        long t1 = System.nanoTime();
-                        every.refine(greys.get(i), rough.get(i), bits, k);
-                        long t2 = System.nanoTime();
-                        nsStrips += t1 - t0;
-                        nsEvery += t2 - t1;
                     }
+                    long t1 = CPU.getCurrentThreadCpuTime();
+                    for (int i = 0; i < rough.size(); i++) {
+                        every.refine(greys.get(i), rough.get(i), bits, k);
+                    }
+                    long t2 = CPU.getCurrentThreadCpuTime();
+                    nsStrips += t1 - t0;
+                    nsEvery += t2 - t1;
                 }
                 double errStrips = 0;
                 double errEvery = 0;
@@ -105,10 +118,37 @@ public final class EdgeCostTable {
                     errStrips += meanCornerError(strips.refine(greys.get(i), rough.get(i), bits, k).detection(), gt);
                     errEvery += meanCornerError(every.refine(greys.get(i), rough.get(i), bits, k).detection(), gt);
                 }
+                // a whole frame's detection (OpenCV's and the edge fit of what it found), each way
+                long nsFrameStrips = 0;
+                long nsFrameEvery = 0;
+                try (MarkerDetector withStrips = new MarkerDetector(lib.dictionary(), CornerRefinement.EDGE_FIT, strips);
+                     MarkerDetector withEvery = new MarkerDetector(lib.dictionary(), CornerRefinement.EDGE_FIT, every)) {
+                    for (int r = 0; r < WARM_UP_ROUNDS / 3; r++) {
+                        for (Mat g : greys) {
+                            withStrips.detect(g, k);
+                            withEvery.detect(g, k);
+                        }
+                    }
+                    for (int r = 0; r < TIMED_ROUNDS / 4; r++) {
+                        long t0 = CPU.getCurrentThreadCpuTime();
+                        for (Mat g : greys) {
+                            withStrips.detect(g, k);
+                        }
+                        long t1 = CPU.getCurrentThreadCpuTime();
+                        for (Mat g : greys) {
+                            withEvery.detect(g, k);
+                        }
+                        long t2 = CPU.getCurrentThreadCpuTime();
+                        nsFrameStrips += t1 - t0;
+                        nsFrameEvery += t2 - t1;
+                    }
+                }
                 greys.forEach(Mat::release);
                 int n = rough.size();
                 double timed = (double) n * TIMED_ROUNDS;
-                rows.add(new Row(side, n, nsStrips / timed / 1e6, nsEvery / timed / 1e6, errStrips / n, errEvery / n));
+                double frames = (double) n * (TIMED_ROUNDS / 4);
+                rows.add(new Row(this.strips, side, n, nsStrips / timed / 1e6, nsEvery / timed / 1e6, errStrips / n,
+                        errEvery / n, nsFrameStrips / frames / 1e6, nsFrameEvery / frames / 1e6));
                 progress.printf(Locale.ROOT, "  edge fit of a %.0f px marker: %.3f ms on strips, %.3f ms on every pixel%n",
                         side, nsStrips / timed / 1e6, nsEvery / timed / 1e6);
             }
@@ -148,15 +188,16 @@ public final class EdgeCostTable {
             return;
         }
         sb.append(String.format(Locale.ROOT, "%nEdge fit per marker by side length (one 200 mm marker 25 degrees off its"
-                + " normal, 640x480; strips: at most %d strips per edge, the default; every pixel: the whole band,"
-                + " the fit before the strips; mean corner error against the true corners):%n%n",
-                EdgeCornerRefiner.Settings.DEFAULT_MAX_STRIPS));
+                + " normal, 640x480; strips: at most %d strips per edge; every pixel: the whole band, the fit before"
+                + " the strips; milliseconds of thread CPU time per marker; mean corner error against the true"
+                + " corners; a frame's detection: OpenCV's and the edge fit, thread CPU time):%n%n", rows.get(0).strips()));
         sb.append("| side px | markers | strips ms/marker | every pixel ms/marker | strips corner error px |"
-                + " every pixel corner error px |\n");
-        sb.append("|---:|---:|---:|---:|---:|---:|\n");
+                + " every pixel corner error px | frame detection ms, strips | frame detection ms, every pixel |\n");
+        sb.append("|---:|---:|---:|---:|---:|---:|---:|---:|\n");
         for (Row r : rows) {
-            sb.append(String.format(Locale.ROOT, "| %.0f | %d | %.3f | %.3f | %.3f | %.3f |%n", r.sidePx(), r.markers(),
-                    r.stripsMs(), r.everyPixelMs(), r.stripsErrPx(), r.everyPixelErrPx()));
+            sb.append(String.format(Locale.ROOT, "| %.0f | %d | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f |%n", r.sidePx(),
+                    r.markers(), r.stripsMs(), r.everyPixelMs(), r.stripsErrPx(), r.everyPixelErrPx(),
+                    r.frameStripsMs(), r.frameEveryPixelMs()));
         }
     }
 }

@@ -6,6 +6,7 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import org.indoorar.tracking.camera.CameraIntrinsics;
+import org.indoorar.tracking.detect.EdgeCornerRefiner;
 import java.util.List;
 import org.indoorar.tracking.OpenCvNatives;
 import org.indoorar.tracking.engine.TrackingPipeline;
@@ -48,10 +49,11 @@ public final class TrackingBenchmark {
      * @param photoDirs     folders of the OpenCV tutorial's photos with their reference poses ({@link PhotoTable})
      * @param warmUpFrames  frames of each whole run played twice, untimed, before it is timed
      * @param edgeCost      measure the edge fit per marker by side length ({@link EdgeCostTable})
+     * @param edgeStrips    the strips per edge of that table's strip fit
      */
     public record Options(int timingFrames, int framesPerView, int jitterFrames, double corridorSeconds,
                           boolean includeAprilTag, List<int[]> resolutions, boolean synthetic, List<Path> recordings,
-                          List<Path> photoDirs, int warmUpFrames, boolean edgeCost) {
+                          List<Path> photoDirs, int warmUpFrames, boolean edgeCost, int edgeStrips) {
         public static final Options DEFAULT = new Options(60, 6, 90, 5.0, true,
                 List.of(new int[] {640, 480}, new int[] {1280, 720}, new int[] {1920, 1080}));
 
@@ -59,7 +61,7 @@ public final class TrackingBenchmark {
         public Options(int timingFrames, int framesPerView, int jitterFrames, double corridorSeconds,
                        boolean includeAprilTag, List<int[]> resolutions) {
             this(timingFrames, framesPerView, jitterFrames, corridorSeconds, includeAprilTag, resolutions, true,
-                    List.of(), List.of(), 150, false);
+                    List.of(), List.of(), 150, false, EdgeCornerRefiner.Settings.DEFAULT_MAX_STRIPS);
         }
     }
 
@@ -130,7 +132,7 @@ public final class TrackingBenchmark {
                     new PhotoTable(progress).measure(dir));
         }
         List<EdgeCostTable.Row> edge = options.edgeCost()
-                ? new EdgeCostTable(12, progress).measure(EdgeCostTable.SIDES) : List.of();
+                ? new EdgeCostTable(12, options.edgeStrips(), progress).measure(EdgeCostTable.SIDES) : List.of();
         return new Report(timing, accuracy, jitter, falses, sizes, runs, edge, photos);
     }
 

@@ -55,8 +55,13 @@ public final class EdgeCornerRefiner {
      */
     public record Settings(double maxSearchPx, double maxSearchBitShare, double endMargin,
                            double minContrast, int passes, int maxStrips) {
-        /** Strips per edge by default: the length of the edge of a marker about 25 pixels wide. */
-        public static final int DEFAULT_MAX_STRIPS = 20;
+        /**
+         * Strips per edge by default: every pixel of the edges of a marker up to about 57 px wide (a 200 mm
+         * marker 2 m away at 640x480 and 60 degrees), where the pose's jitter is measured; fewer strips
+         * made it grow (20 strips: 1.22 mm RMS raw at 2 m on the synthetic still camera, against 0.81 mm on
+         * every pixel and 0.84 mm on 40 strips).
+         */
+        public static final int DEFAULT_MAX_STRIPS = 48;
         public static final Settings DEFAULT = new Settings(3.0, 0.45, 0.08, 20, 2, DEFAULT_MAX_STRIPS);
 
         public Settings {

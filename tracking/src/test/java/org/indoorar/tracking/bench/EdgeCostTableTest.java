@@ -35,6 +35,7 @@ class EdgeCostTableTest {
         });
         StringBuilder sb = new StringBuilder();
         EdgeCostTable.markdown(sb, rows);
-        assertThat(sb.toString()).contains("| 60 | 2 |");
+        assertThat(sb.toString()).contains("| 60 | 2 |").contains("at most " + org.indoorar.tracking.detect.EdgeCornerRefiner.Settings.DEFAULT_MAX_STRIPS
+                + " strips per edge");
     }
 }

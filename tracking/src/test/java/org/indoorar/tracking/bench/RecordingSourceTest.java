@@ -57,7 +57,7 @@ class RecordingSourceTest {
         MarkerLibraryXml.save(sc.scene().library(), dir.resolve("clip-markers.xml"));
         ByteArrayOutputStream progress = new ByteArrayOutputStream();
         TrackingBenchmark.Options o = new TrackingBenchmark.Options(1, 1, 2, 0.1, false, List.of(), false,
-                List.of(dir.resolve("clip.avi")), List.of(), 2, false);
+                List.of(dir.resolve("clip.avi")), List.of(), 2, false, 20);
         TrackingBenchmark.Report r = new TrackingBenchmark(o, new PrintStream(progress, true, StandardCharsets.UTF_8),
                 0).run();
         assertThat(r.timing()).isEmpty();

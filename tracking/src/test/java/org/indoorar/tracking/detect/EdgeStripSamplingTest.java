@@ -40,7 +40,7 @@ class EdgeStripSamplingTest {
         try (MarkerDetector det = new MarkerDetector(ArucoDictionary.DICT_4X4_50, CornerRefinement.NONE,
                 STRIPS)) {
             for (int k = 0; k < 16; k++) {
-                // 0.35 to 1 m: sides of about 110 to 330 px, far more than the strips
+                // 0.35 to 1 m: sides of about 110 to 330 px, longer than the strips
                 double dist = 0.35 + 0.65 * rnd.nextDouble();
                 Matrix4d t = EdgeCornerRefinerTest.pose(-0.03 + 0.06 * rnd.nextDouble(), -0.03 + 0.06 * rnd.nextDouble(),
                         dist, -45 + 90 * rnd.nextDouble(), -25 + 50 * rnd.nextDouble(), 360 * rnd.nextDouble());
@@ -69,10 +69,12 @@ class EdgeStripSamplingTest {
         System.out.printf("near markers (sides from %.0f px), %d corners: strips mean %.4f px, every pixel %.4f px,"
                 + " at most %.4f px apart%n", minSide, n, sumStrips / n, sumAll / n, maxApart);
         assertThat(n).isGreaterThanOrEqualTo(48);
-        assertThat(minSide).isGreaterThan(4 * EdgeCornerRefiner.Settings.DEFAULT_MAX_STRIPS);
+        // every edge is longer than the strips by half at least: the strips, not every pixel, were fitted
+        assertThat(minSide * (1 - 2 * EdgeCornerRefiner.Settings.DEFAULT.endMargin()))
+                .isGreaterThan(1.5 * EdgeCornerRefiner.Settings.DEFAULT_MAX_STRIPS);
         assertThat(sumStrips / n).isLessThan(0.06);
-        assertThat(sumStrips / n).isLessThan(sumAll / n + 0.02);
-        assertThat(maxApart).isLessThan(0.15);
+        assertThat(sumStrips / n).isLessThan(sumAll / n + 0.01);
+        assertThat(maxApart).isLessThan(0.06);
     }
 
     @Test
@@ -117,6 +119,6 @@ class EdgeStripSamplingTest {
             }
         }
         assertThat(markers).isEqualTo(3);
-        assertThat(maxApart).isLessThan(0.15);
+        assertThat(maxApart).isLessThan(0.08);
     }
 }

@@ -82,6 +82,10 @@ public final class TrackingBenchCommand implements Callable<Integer> {
     @Option(names = "--no-edge-cost", description = "Leave out the edge fit's cost by marker size")
     boolean noEdgeCost;
 
+    @Option(names = "--edge-strips", paramLabel = "N",
+            description = "Strips per edge of the edge-cost table's strip fit (default: the tracker's, ${DEFAULT-VALUE})")
+    int edgeStrips = org.indoorar.tracking.detect.EdgeCornerRefiner.Settings.DEFAULT_MAX_STRIPS;
+
     /** The recordings of a folder: every NAME.avi with its NAME-truth.csv, by name. */
     static List<Path> recordingsIn(Path dir) {
         if (!Files.isDirectory(dir)) {
@@ -121,6 +125,9 @@ public final class TrackingBenchCommand implements Callable<Integer> {
                 throw new UserError("--resolutions: \"" + r + "\" is not WIDTHxHEIGHT, e.g. 1280x720");
             }
         }
+        if (edgeStrips < 4 || edgeStrips > 1000) {
+            throw new UserError("--edge-strips must be 4 to 1000, got " + edgeStrips);
+        }
         if (warmUpFrames < 0) {
             throw new UserError("--warm-up-frames must be 0 or more, got " + warmUpFrames);
         }
@@ -144,7 +151,7 @@ public final class TrackingBenchCommand implements Callable<Integer> {
         PrintStream progress = System.err;
         TrackingBenchmark.Report report = new TrackingBenchmark(new TrackingBenchmark.Options(timingFrames,
                 framesPerView, jitterFrames, corridorSeconds, !noAprilTag, res, !noSynthetic, runs, photos,
-                warmUpFrames, !noEdgeCost), progress).run();
+                warmUpFrames, !noEdgeCost, edgeStrips), progress).run();
         spec.commandLine().getOut().println("`" + commandLine() + "`");
         spec.commandLine().getOut().println();
         spec.commandLine().getOut().println(machine());
