@@ -411,7 +411,41 @@ public final class EdgeCornerRefiner {
         if (x1 < x0 || y1 < y0) {
             return false;
         }
-        scan(patch, lens, band, x0, x1, y0, y1, mx, my, ux, uy, nx, ny, sMin, sMax, hw);
+        // The box around a diagonal edge holds far more pixels than the band, and moving a pixel into
+        // ideal pixels is the costly step with a lens model: leave out first the pixels far from the raw
+        // chord between the raw corners. Far means more than twice the band's half width (a lens can
+        // stretch distances) plus twice the bow of the edge in raw pixels (the ideal middle, distorted,
+        // against the chord), plus a margin: no pixel of the band is ever left out by this.
+        double cx = rawBx - rawAx;
+        double cy = rawBy - rawAy;
+        double chord = Math.hypot(cx, cy);
+        double rnx = chord > 0 ? -cy / chord : 0;
+        double rny = chord > 0 ? cx / chord : 0;
+        double[] mid = {mx, my};
+        lens.distort(mid);
+        double bow = Math.abs((mid[0] - rawAx) * rnx + (mid[1] - rawAy) * rny);
+        double rawMax = chord > 0 && Double.isFinite(bow) ? 2 * (hw + 1) + 2 * bow + 1 : Double.POSITIVE_INFINITY;
+        double[] q = new double[2];
+        for (int y = y0; y <= y1; y++) {
+            for (int x = x0; x <= x1; x++) {
+                if (Math.abs((x - rawAx) * rnx + (y - rawAy) * rny) > rawMax) {
+                    continue;
+                }
+                double v = patch.sampleAt(x, y);
+                if (Double.isNaN(v)) {
+                    continue;
+                }
+                q[0] = x;
+                q[1] = y;
+                lens.undistort(q);
+                double s = (q[0] - mx) * ux + (q[1] - my) * uy;
+                double d = (q[0] - mx) * nx + (q[1] - my) * ny;
+                if (s < sMin || s > sMax || Math.abs(d) > hw) {
+                    continue;
+                }
+                band.add(s, d, v);
+            }
+        }
         return true;
     }
 
