@@ -23,8 +23,8 @@ import picocli.CommandLine.Spec;
                 "Sources: the project's synthetic renderer (200 mm DICT_4X4_50 markers through a 60 degree view, "
                         + "blur 0.7 px, noise 3, JPEG quality 95: stage times at each resolution, accuracy on a "
                         + "distance sweep and a corridor walk, false detections, still-camera jitter, and the "
-                        + "walk run whole); recordings (--recording, --recordings: NAME.avi with NAME-truth.csv, "
-                        + "NAME-camera.yml and NAME-markers.xml beside it), each run whole: time per frame of "
+                        + "walk run whole); recordings (--recording, --recordings: an MJPEG AVI with its truth CSV, camera file "
+                        + "and marker library beside it, named as render-video and synth-video name them), each run whole: time per frame of "
                         + "each stage (mean, median, p95) against plain OpenCV on the same frames and their ratio, "
                         + "time and accuracy by distance, jitter of every still segment; photo folders (--photos: "
                         + "OpenCV's ArUco tutorial photos with reference_poses_opencv4.10.json): agreement of "
@@ -63,12 +63,12 @@ public final class TrackingBenchCommand implements Callable<Integer> {
     boolean noSynthetic;
 
     @Option(names = "--recording", paramLabel = "FILE.avi",
-            description = "A recording to run whole (NAME-truth.csv, NAME-camera.yml, NAME-markers.xml beside it);"
-                    + " repeatable")
+            description = "A recording to run whole, with its truth, camera and marker library beside it (NAME.avi:"
+                    + " NAME-truth.csv and so on); repeatable")
     List<Path> recordings = new ArrayList<>();
 
     @Option(names = "--recordings", paramLabel = "DIR",
-            description = "Every recording of a folder (each NAME.avi with a NAME-truth.csv beside it)")
+            description = "Every recording of a folder (each NAME.avi with its truth CSV beside it)")
     Path recordingsDir;
 
     @Option(names = "--photos", paramLabel = "DIR",
