@@ -29,9 +29,14 @@ import org.indoorar.common.io.BoundedInput;
  * world (9 decimals), and {@code markers}, the ids used, separated by {@code ;}. Untracked rows have
  * {@code tracked=0} and empty pose and marker fields.
  *
+ * <p>The tracker appends a twelfth column, {@code err_mm} ({@link #ERROR_COLUMN}): its predicted 1-sigma
+ * position error, mm (2 decimals; empty when not tracked), written under the header
+ * {@value #HEADER_WITH_ERROR}. Ground truths and older files have no such column.
+ *
  * <p>Reading checks every row and fails with {@link InputException} at the file, line and column
- * of the first bad field. Frame indices must increase and timestamps must not decrease. Columns
- * after {@code markers} (such as {@code track}'s {@code err_mm}) are ignored, as the contract says.
+ * of the first bad field. Frame indices must increase and timestamps must not decrease. When the
+ * header's twelfth column is {@code err_mm} it is read into {@link TrackedPose#errMm()} (empty: NaN);
+ * other columns after {@code markers} are ignored, as the contract says.
  *
  * <p>This is the one codec of the pose CSV: tracking writes it, gis reads it as a track layer,
  * the application replays it.
@@ -41,12 +46,27 @@ public final class PoseCsv {
     /** The header line, exactly. */
     public static final String HEADER = "frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers";
 
+    /** The name of the tracker's trailing column. */
+    public static final String ERROR_COLUMN = "err_mm";
+
+    /** The header of a file with the tracker's predicted error, exactly. */
+    public static final String HEADER_WITH_ERROR = HEADER + "," + ERROR_COLUMN;
+
     /** How far from 1 a quaternion's norm may be on reading (the CSV rounds to 9 decimals). */
     public static final double QUATERNION_NORM_TOLERANCE = 1e-6;
 
     private static final int COLUMNS = 11;
 
     private PoseCsv() {
+    }
+
+    /**
+     * One row as written with the {@code err_mm} column (without the line end): the row of
+     * {@link #formatRow(TrackedPose)}, a comma, the error with 2 decimals (empty when NaN).
+     */
+    public static String formatRowWithError(TrackedPose p) {
+        String row = formatRow(p);
+        return Double.isNaN(p.errMm()) ? row + "," : row + String.format(Locale.ROOT, ",%.2f", p.errMm());
     }
 
     /** One row as written (without the line end). */
@@ -109,6 +129,9 @@ public final class PoseCsv {
             if (!header.strip().equals(HEADER) && !header.startsWith(HEADER + ",")) {
                 throw new InputException(file, 1, 1, "the header must be \"" + HEADER + "\", it is \"" + header + "\"");
             }
+            boolean withError = header.strip().startsWith(HEADER_WITH_ERROR)
+                    && (header.strip().length() == HEADER_WITH_ERROR.length()
+                    || header.strip().charAt(HEADER_WITH_ERROR.length()) == ',');
             String line;
             TrackedPose previous = null;
             while ((line = r.readLine()) != null) {
@@ -116,7 +139,7 @@ public final class PoseCsv {
                 if (line.isBlank()) {
                     continue;
                 }
-                TrackedPose p = parseRow(file, lineNo, line);
+                TrackedPose p = parseRow(file, lineNo, line, withError);
                 if (previous != null && p.frame() <= previous.frame()) {
                     throw new InputException(file, lineNo, 1, "frame " + p.frame() + " does not come after frame "
                             + previous.frame());
@@ -140,6 +163,11 @@ public final class PoseCsv {
 
     /** Parses one data row; {@code lineNo} is 1-based, for messages. */
     static TrackedPose parseRow(Path file, int lineNo, String line) {
+        return parseRow(file, lineNo, line, false);
+    }
+
+    /** Parses one data row, with the {@code err_mm} column when {@code withError}. */
+    static TrackedPose parseRow(Path file, int lineNo, String line, boolean withError) {
         String[] f = line.split(",", -1);
         int[] col = new int[f.length];
         for (int i = 1; i < f.length; i++) {
@@ -193,8 +221,21 @@ public final class PoseCsv {
                 ids.add((int) parseLong(file, lineNo, col[10] + 1, "marker id", id, 0, Integer.MAX_VALUE));
             }
         }
+        double err = Double.NaN;
+        if (withError && f.length > COLUMNS && !f[COLUMNS].isBlank()) {
+            String s = f[COLUMNS].strip();
+            try {
+                err = Double.parseDouble(s);
+            } catch (NumberFormatException e) {
+                err = -1;
+            }
+            if (!(err >= 0) || Double.isInfinite(err)) {
+                throw new InputException(file, lineNo, col[COLUMNS] + 1, ERROR_COLUMN
+                        + " must be empty or a number of 0 or more (mm), got \"" + f[COLUMNS] + "\"");
+            }
+        }
         Quat q = new Quat(v[3] / norm, v[4] / norm, v[5] / norm, v[6] / norm);
-        return new TrackedPose(frame, time, true, new Pose(new Vec3(v[0], v[1], v[2]), q), ids);
+        return new TrackedPose(frame, time, true, new Pose(new Vec3(v[0], v[1], v[2]), q), ids, err);
     }
 
     private static String name(int column) {

@@ -21,16 +21,27 @@ public final class PoseCsvWriter implements AutoCloseable {
     private final Path target;
     private final Path temp;
     private final BufferedWriter out;
+    private final boolean errorColumn;
     private int rows;
     private boolean finished;
 
+    /** A writer of the plain pose CSV (no {@code err_mm} column: a ground truth, a replay). */
     public PoseCsvWriter(Path target) throws IOException {
+        this(target, false);
+    }
+
+    /**
+     * @param errorColumn whether rows end with the tracker's {@code err_mm} column
+     *                    ({@link PoseCsv#HEADER_WITH_ERROR})
+     */
+    public PoseCsvWriter(Path target, boolean errorColumn) throws IOException {
         this.target = target;
+        this.errorColumn = errorColumn;
         this.temp = AtomicFiles.tempBeside(target);
         BufferedWriter w;
         try {
             w = Files.newBufferedWriter(temp, StandardCharsets.UTF_8);
-            w.write(PoseCsv.HEADER);
+            w.write(errorColumn ? PoseCsv.HEADER_WITH_ERROR : PoseCsv.HEADER);
             w.write('\n');
         } catch (IOException e) {
             Files.deleteIfExists(temp);
@@ -45,7 +56,7 @@ public final class PoseCsvWriter implements AutoCloseable {
             throw new IllegalStateException("the pose CSV writer of " + target + " is closed");
         }
         try {
-            out.write(PoseCsv.formatRow(pose));
+            out.write(errorColumn ? PoseCsv.formatRowWithError(pose) : PoseCsv.formatRow(pose));
             out.write('\n');
             rows++;
         } catch (IOException e) {

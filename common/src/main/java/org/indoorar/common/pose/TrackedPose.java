@@ -5,7 +5,8 @@ import org.indoorar.common.geom.Pose;
 import org.indoorar.common.geom.Quat;
 
 /**
- * The tracker's answer for one frame: one row of the pose CSV ({@code frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers}).
+ * The tracker's answer for one frame: one row of the pose CSV ({@code frame,time_ms,tracked,x,y,z,qw,qx,qy,qz,markers},
+ * and {@code err_mm} where the tracker wrote it).
  *
  * @param frame   0-based index of the frame in its source
  * @param timeMs  the frame's timestamp, ms
@@ -13,13 +14,23 @@ import org.indoorar.common.geom.Quat;
  * @param pose    the user's (camera's) pose in the world: camera centre (E, N, H, metres) and the
  *                rotation of camera-frame vectors (OpenCV axes) into world; null when not tracked
  * @param markers the ids of the library markers the pose was computed from (empty when not tracked)
+ * @param errMm   the tracker's predicted 1-sigma error of the position, mm (the tracking quality); NaN
+ *                when not tracked or not known (a file without the column, a ground truth)
  */
-public record TrackedPose(int frame, long timeMs, boolean tracked, Pose pose, List<Integer> markers) {
+public record TrackedPose(int frame, long timeMs, boolean tracked, Pose pose, List<Integer> markers, double errMm) {
     public TrackedPose {
         markers = List.copyOf(markers);
         if (tracked && pose == null) {
             throw new IllegalArgumentException("a tracked frame needs a pose");
         }
+        if (!tracked || !(errMm >= 0)) {
+            errMm = Double.NaN;
+        }
+    }
+
+    /** A row without a predicted error (a ground truth, a file without the column). */
+    public TrackedPose(int frame, long timeMs, boolean tracked, Pose pose, List<Integer> markers) {
+        this(frame, timeMs, tracked, pose, markers, Double.NaN);
     }
 
     public static TrackedPose untracked(int frame, long timeMs) {

@@ -18,7 +18,8 @@ import org.opencv.imgproc.Imgproc;
  * Draws a tracking result over its frame for a preview video: every detected marker's refined
  * corners (green when used for the pose, yellow otherwise, red for outliers) with its id, the axes of
  * each used marker (x red, y green, z blue, half the marker's side long) and a status line with the
- * state, the user's position (E, N, H) and the markers used.
+ * state, the user's position (E, N, H), the markers used and, while tracking, the predicted 1-sigma
+ * position error ({@code +-3.2 mm}, the CSV's {@code err_mm}).
  */
 public final class PreviewPainter {
     private static final Scalar USED = new Scalar(0, 220, 0);
@@ -75,8 +76,10 @@ public final class PreviewPainter {
         if (p == null) {
             status = String.format(Locale.ROOT, "#%d %s", r.pose().frame(), r.state());
         } else {
-            status = String.format(Locale.ROOT, "#%d %s  E %.3f  N %.3f  H %.3f  markers %s", r.pose().frame(), r.state(),
-                    p.position().x(), p.position().y(), p.position().z(), r.pose().markers());
+            double err = r.pose().errMm();
+            status = String.format(Locale.ROOT, "#%d %s  E %.3f  N %.3f  H %.3f  markers %s%s", r.pose().frame(), r.state(),
+                    p.position().x(), p.position().y(), p.position().z(), r.pose().markers(),
+                    Double.isNaN(err) ? "" : String.format(Locale.ROOT, "  +-%.1f mm", err));
         }
         Imgproc.rectangle(bgr, new Point(0, 0), new Point(bgr.cols(), 22 * thick), new Scalar(0, 0, 0), -1);
         Imgproc.putText(bgr, status, new Point(6, 16 * thick), Imgproc.FONT_HERSHEY_SIMPLEX, 0.45 * thick, TEXT, thick,

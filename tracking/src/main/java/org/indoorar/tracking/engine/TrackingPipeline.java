@@ -229,7 +229,8 @@ public final class TrackingPipeline implements AutoCloseable {
                 smoother.reset();
             }
             Pose smoothed = smoother.smooth(fix.get().userInWorld(), frame.timeMs());
-            row = new TrackedPose(frame.index(), frame.timeMs(), true, smoothed, fix.get().markers());
+            row = new TrackedPose(frame.index(), frame.timeMs(), true, smoothed, fix.get().markers(),
+                    fix.get().positionErrorMm());
             lastPose = smoothed;
             lastRawPose = fix.get().userInWorld();
             lastSeenMs = frame.timeMs();

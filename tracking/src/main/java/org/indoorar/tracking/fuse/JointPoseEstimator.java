@@ -14,6 +14,7 @@ import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.indoorar.tracking.detect.MarkerDetection;
 import org.indoorar.tracking.pose.MarkerPose;
 import org.indoorar.tracking.pose.PnP;
+import org.indoorar.tracking.pose.PoseUncertainty;
 import org.joml.Matrix4d;
 import org.opencv.calib3d.Calib3d;
 import org.opencv.core.Mat;
@@ -27,23 +28,29 @@ import org.opencv.core.TermCriteria;
  * the mean of the markers' centres, so that every number OpenCV sees is a few metres and doubles (and
  * OpenCV's internals) keep their precision. The local frame L has the world's axes and that origin.
  *
- * <p>Start and outliers: each marker's two IPPE solutions each propose a camera pose; the proposal
- * under which the most markers reproject within {@link Settings#outlierPx()} (then the smallest total
- * error) starts the refinement over those markers only. After the refinement a marker whose corners
- * still reproject worse than the threshold is dropped as an outlier and the rest refined again: a
- * marker that disagrees with the others (moved, or badly detected) is an outlier, not an input. The
- * winning proposal also resolves each marker's ambiguity (its solution nearer the joint pose).
+ * <p>Start and outliers: each marker's two IPPE solutions each propose a camera pose, and each
+ * proposal is refined over every marker's corners at once; the result with the most inliers, then the
+ * lowest joint reprojection error, wins. A single marker's pose is not good enough to judge the others
+ * by: a 0.3 px corner error tilts an oblique marker by degrees, which moves a marker a metre away by
+ * tens of pixels, so proposals are judged only after the joint refinement. A marker is dropped only on
+ * evidence: with three or more markers, one that reprojects worse than {@link Settings#outlierPx()}
+ * under the joint pose of the rest (moved, or badly detected); two markers are always solved together
+ * (unless even jointly they reproject worse than {@link Settings#pairMaxPx()}). The winning pose also
+ * resolves each marker's ambiguity (its solution nearer the joint pose).
  *
  * <p>Holds no state; thread-safe.
  */
 public final class JointPoseEstimator {
 
     /**
-     * @param outlierPx a marker whose corners reproject with an RMS error above this (pixels) under the
-     *                  joint pose is an outlier; default 3
+     * @param outlierPx with three or more markers, one whose corners reproject with an RMS error above this
+     *                  (pixels, ten and more times the corners' noise) under the joint pose of the others is an
+     *                  outlier; default 3
+     * @param pairMaxPx two markers whose joint pose reprojects worse than this (RMS, pixels) are not one
+     *                  rigid scene (one of them was moved): no joint pose; default 8
      */
-    public record Settings(double outlierPx) {
-        public static final Settings DEFAULT = new Settings(3.0);
+    public record Settings(double outlierPx, double pairMaxPx) {
+        public static final Settings DEFAULT = new Settings(3.0, 8.0);
     }
 
     /** One visible library marker: its entry, its detection and its own pose in the camera. */
@@ -59,9 +66,11 @@ public final class JointPoseEstimator {
      * @param outliers        ids of the markers rejected
      * @param rmsPx           RMS reprojection error over the inliers' corners, pixels
      * @param resolved        each inlier's own pose with its ambiguity resolved by the joint pose
+     * @param positionSigmaMetres the predicted 1-sigma (RMS) error of the camera centre, metres
+     *                        ({@link PoseUncertainty})
      */
     public record Result(Vec3 localOrigin, Pose cameraFromLocal, List<Integer> inliers, List<Integer> outliers,
-                         double rmsPx, Map<Integer, MarkerPose> resolved) {
+                         double rmsPx, Map<Integer, MarkerPose> resolved, double positionSigmaMetres) {
         public Result {
             inliers = List.copyOf(inliers);
             outliers = List.copyOf(outliers);
@@ -133,67 +142,55 @@ public final class JointPoseEstimator {
         Mat k = intrinsics.cameraMatrix();
         Mat d = intrinsics.distortionCoefficients();
         try {
-            // Proposals: each solution of each marker.
-            Pose bestStart = null;
+            // Proposals: each solution of each marker, each refined over all the markers' corners at once
+            // (for two markers: every combination of their solutions, as the joint refinement from either
+            // solution of one settles the other's).
+            Pose bestPose = null;
             boolean[] bestIn = null;
             int bestCount = 0;
-            double bestSum = Double.POSITIVE_INFINITY;
+            double bestRms = Double.POSITIVE_INFINITY;
             for (int i = 0; i < n; i++) {
                 MarkerPose mp = obs.get(i).pose();
                 for (Pose cm : mp.alternative() == null ? List.of(mp.cameraFromMarker())
                         : List.of(mp.cameraFromMarker(), mp.alternative())) {
                     Pose cl = Pose.of(cm.toMatrix().mul(new Matrix4d(lm[i]).invert()));
                     boolean[] in = new boolean[n];
+                    java.util.Arrays.fill(in, true);
+                    double[] err = new double[n];
+                    cl = refineWithOutliers(cl, in, err, local, obs, intrinsics, k, d);
                     int count = 0;
-                    double sum = 0;
+                    double ss = 0;
                     for (int j = 0; j < n; j++) {
-                        double e = PnP.rms(PnP.reprojectionDistances(cl, local[j], obs.get(j).detection().corners(), intrinsics));
-                        if (e <= settings.outlierPx()) {
-                            in[j] = true;
+                        if (in[j]) {
                             count++;
-                            sum += e;
+                            ss += err[j] * err[j];
                         }
                     }
-                    if (count > bestCount || (count == bestCount && sum < bestSum)) {
+                    double rms = count == 0 ? Double.POSITIVE_INFINITY : Math.sqrt(ss / count);
+                    if (count > bestCount || (count == bestCount && rms < bestRms)) {
                         bestCount = count;
-                        bestSum = sum;
-                        bestStart = cl;
+                        bestRms = rms;
+                        bestPose = cl;
                         bestIn = in;
                     }
                 }
             }
-            if (bestCount < 2) {
+            if (bestCount < 2 || (bestCount == 2 && !(bestRms <= settings.pairMaxPx()))) {
                 return Optional.empty();
             }
-            Pose cl = bestStart;
+            Pose cl = bestPose;
             boolean[] in = bestIn;
-            for (int round = 0; round < 3; round++) {
-                cl = refine(cl, in, local, obs, k, d);
-                boolean changed = false;
-                int count = 0;
-                for (int j = 0; j < n; j++) {
-                    double e = PnP.rms(PnP.reprojectionDistances(cl, local[j], obs.get(j).detection().corners(), intrinsics));
-                    boolean ok = e <= settings.outlierPx();
-                    changed |= ok != in[j];
-                    in[j] = ok;
-                    count += ok ? 1 : 0;
-                }
-                if (count < 2) {
-                    return Optional.empty();
-                }
-                if (!changed) {
-                    break;
-                }
-            }
             List<Integer> inliers = new ArrayList<>();
             List<Integer> outliers = new ArrayList<>();
             Map<Integer, MarkerPose> resolved = new HashMap<>();
             double ss = 0;
             int np = 0;
             List<Observation> sorted = new ArrayList<>();
+            List<double[]> usedXyz = new ArrayList<>();
             for (int j = 0; j < n; j++) {
                 if (in[j]) {
                     sorted.add(obs.get(j));
+                    usedXyz.add(local[j]);
                     for (double e : PnP.reprojectionDistances(cl, local[j], obs.get(j).detection().corners(), intrinsics)) {
                         ss += e * e;
                         np++;
@@ -205,13 +202,66 @@ public final class JointPoseEstimator {
                     outliers.add(obs.get(j).marker().markerId());
                 }
             }
+            double[] allXyz = new double[usedXyz.size() * 12];
+            for (int j = 0; j < usedXyz.size(); j++) {
+                System.arraycopy(usedXyz.get(j), 0, allXyz, 12 * j, 12);
+            }
+            double sigmaPx = PoseUncertainty.cornerSigmaPx(ss, np);
+            double sigmaM = PoseUncertainty.positionSigmaMetres(cl, allXyz, intrinsics, sigmaPx);
             sorted.sort(Comparator.comparingDouble((Observation o) -> -o.detection().meanSidePx()));
             sorted.forEach(o -> inliers.add(o.marker().markerId()));
-            return Optional.of(new Result(origin, cl, inliers, outliers, Math.sqrt(ss / np), resolved));
+            return Optional.of(new Result(origin, cl, inliers, outliers, Math.sqrt(ss / np), resolved, sigmaM));
         } finally {
             k.release();
             d.release();
         }
+    }
+
+    /**
+     * The joint refinement from {@code start} over the markers marked in {@code in}; with three or more
+     * markers, the one worst above {@link Settings#outlierPx()} is dropped and the rest refined again
+     * (evidence: one marker far off while the others agree), and a dropped marker that fits the final
+     * pose is taken back. With two markers none is dropped: which of them would be wrong, one cannot
+     * tell. Leaves each marker's RMS error in {@code err}.
+     */
+    private Pose refineWithOutliers(Pose start, boolean[] in, double[] err, double[][] local, List<Observation> obs,
+                                    CameraIntrinsics intrinsics, Mat k, Mat d) {
+        int n = in.length;
+        Pose cl = start;
+        for (int round = 0; round < n; round++) {
+            cl = refine(cl, in, local, obs, k, d);
+            int count = 0;
+            int worst = -1;
+            for (int j = 0; j < n; j++) {
+                err[j] = PnP.rms(PnP.reprojectionDistances(cl, local[j], obs.get(j).detection().corners(), intrinsics));
+                if (in[j]) {
+                    count++;
+                    if (err[j] > settings.outlierPx() && (worst < 0 || err[j] > err[worst])) {
+                        worst = j;
+                    }
+                }
+            }
+            if (worst < 0 || count < 3) {
+                break;
+            }
+            in[worst] = false;
+        }
+        boolean back = false;
+        int count = 0;
+        for (int j = 0; j < n; j++) {
+            if (!in[j] && err[j] <= settings.outlierPx()) {
+                in[j] = true;
+                back = true;
+            }
+            count += in[j] ? 1 : 0;
+        }
+        if (back && count >= 2) {
+            cl = refine(cl, in, local, obs, k, d);
+            for (int j = 0; j < n; j++) {
+                err[j] = PnP.rms(PnP.reprojectionDistances(cl, local[j], obs.get(j).detection().corners(), intrinsics));
+            }
+        }
+        return cl;
     }
 
     private static Pose refine(Pose start, boolean[] in, double[][] local, List<Observation> obs, Mat k, Mat d) {

@@ -15,9 +15,12 @@ import org.indoorar.tracking.pose.MarkerPose;
  * @param method      how the markers were combined
  * @param rmsPx       RMS reprojection error of the markers used, pixels
  * @param markerPoses each used marker's own pose in the camera, ambiguity resolved
+ * @param positionErrorMm the predicted 1-sigma (RMS) error of the user's position in the world, mm: from
+ *                    the Jacobian of the pose fit and the corners' measured noise
+ *                    ({@link org.indoorar.tracking.pose.PoseUncertainty}), times the tracking scale
  */
 public record WorldFix(Pose userInWorld, List<Integer> markers, List<Integer> outliers, Method method,
-                       double rmsPx, Map<Integer, MarkerPose> markerPoses) {
+                       double rmsPx, Map<Integer, MarkerPose> markerPoses, double positionErrorMm) {
 
     public WorldFix {
         markers = List.copyOf(markers);

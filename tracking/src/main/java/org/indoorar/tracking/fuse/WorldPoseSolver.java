@@ -13,6 +13,7 @@ import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;
 import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.indoorar.tracking.pose.MarkerPose;
+import org.indoorar.tracking.pose.PoseUncertainty;
 
 /**
  * From the markers' poses in the camera to the user's pose in the world (DESIGN.md):
@@ -59,7 +60,7 @@ public final class WorldPoseSolver {
         obs.sort(Comparator.comparingDouble((JointPoseEstimator.Observation o) -> -o.detection().meanSidePx()));
         if (obs.size() == 1) {
             JointPoseEstimator.Observation o = obs.get(0);
-            return Optional.of(single(o));
+            return Optional.of(single(o, intrinsics));
         }
         boolean rigid = library.trackingScale() == 1.0
                 && obs.stream().allMatch(o -> o.marker().scale().equals(Vec3.ONE));
@@ -67,24 +68,39 @@ public final class WorldPoseSolver {
             Optional<JointPoseEstimator.Result> r = joint.solve(obs, intrinsics);
             if (r.isEmpty()) {
                 // No two markers agree: the best-seen one alone.
-                return Optional.of(single(obs.get(0)));
+                return Optional.of(single(obs.get(0), intrinsics));
             }
             JointPoseEstimator.Result jr = r.get();
             MarkerEntry ref = library.byId(jr.inliers().get(0)).orElseThrow();
             Pose user = ref.userInWorld(jr.cameraFromMarker(ref), library.trackingScale());
             return Optional.of(new WorldFix(user, jr.inliers(), jr.outliers(), WorldFix.Method.JOINT, jr.rmsPx(),
-                    jr.resolved()));
+                    jr.resolved(), jr.positionSigmaMetres() * 1000));
         }
-        return Optional.of(mean(obs));
+        return Optional.of(mean(obs, intrinsics));
     }
 
-    private WorldFix single(JointPoseEstimator.Observation o) {
+    private WorldFix single(JointPoseEstimator.Observation o, CameraIntrinsics intrinsics) {
         Pose user = entry(o).userInWorld(o.pose().matrix(), library.trackingScale());
         return new WorldFix(user, List.of(o.marker().markerId()), List.of(), WorldFix.Method.SINGLE,
-                o.pose().reprojectionErrorPx(), Map.of(o.marker().markerId(), o.pose()));
+                o.pose().reprojectionErrorPx(), Map.of(o.marker().markerId(), o.pose()), singleErrorMm(o, intrinsics));
     }
 
-    private WorldFix mean(List<JointPoseEstimator.Observation> obs) {
+    /**
+     * The predicted error of one marker's pose, mm (times the tracking scale and the marker's largest
+     * scale, which multiply the camera's offset from it).
+     */
+    private double singleErrorMm(JointPoseEstimator.Observation o, CameraIntrinsics intrinsics) {
+        double h = o.marker().sideMetres() / 2;
+        double[] xyz = {-h, h, 0, h, h, 0, h, -h, 0, -h, -h, 0};
+        double e = o.pose().reprojectionErrorPx();
+        double sigmaPx = PoseUncertainty.cornerSigmaPx(4 * e * e, 4);
+        double s = PoseUncertainty.positionSigmaMetres(o.pose().cameraFromMarker(), xyz, intrinsics, sigmaPx);
+        Vec3 sc = entry(o).scale();
+        double scale = Math.max(Math.abs(sc.x()), Math.max(Math.abs(sc.y()), Math.abs(sc.z())));
+        return s * 1000 * library.trackingScale() * scale;
+    }
+
+    private WorldFix mean(List<JointPoseEstimator.Observation> obs, CameraIntrinsics intrinsics) {
         List<Pose> poses = new ArrayList<>();
         for (JointPoseEstimator.Observation o : obs) {
             poses.add(entry(o).userInWorld(o.pose().matrix(), library.trackingScale()));
@@ -108,6 +124,7 @@ public final class WorldPoseSolver {
         double qz = 0;
         Quat first = null;
         double ss = 0;
+        double ee = 0;
         for (int i = 0; i < obs.size(); i++) {
             Pose p = poses.get(i);
             int id = obs.get(i).marker().markerId();
@@ -131,12 +148,16 @@ public final class WorldPoseSolver {
             qy += s * q.y();
             qz += s * q.z();
             ss += obs.get(i).pose().reprojectionErrorPx() * obs.get(i).pose().reprojectionErrorPx();
+            double e = singleErrorMm(obs.get(i), intrinsics);
+            ee += e * e;
         }
         int n = used.size();
         double qn = Math.sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
         Pose user = new Pose(median.plus(new Vec3(dx / n, dy / n, dz / n)),
                 new Quat(qw / qn, qx / qn, qy / qn, qz / qn));
-        return new WorldFix(user, used, outliers, WorldFix.Method.MEAN, Math.sqrt(ss / n), markerPoses);
+        // the plain mean of n independent estimates with errors e_i has the error sqrt(sum e_i^2) / n
+        double err = Math.sqrt(ee) / n;
+        return new WorldFix(user, used, outliers, WorldFix.Method.MEAN, Math.sqrt(ss / n), markerPoses, err);
     }
 
     /** The library's entry for an observed marker (the library is the authority on adjustments). */

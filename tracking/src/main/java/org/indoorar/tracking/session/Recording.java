@@ -211,7 +211,7 @@ final class Recording {
 
         @Override
         public void open(SessionInfo info) throws IOException {
-            writer = new PoseCsvWriter(target);
+            writer = new PoseCsvWriter(target, true);
         }
 
         @Override
