@@ -228,7 +228,7 @@ public final class TrackingPipeline implements AutoCloseable {
             if (state == TrackingState.LOST || state == TrackingState.SEARCHING) {
                 smoother.reset();
             }
-            Pose smoothed = smoother.smooth(fix.get().userInWorld(), frame.timeMs());
+            Pose smoothed = smoother.smooth(fix.get().userInWorld(), frame.timeMs(), fix.get().positionErrorMm());
             row = new TrackedPose(frame.index(), frame.timeMs(), true, smoothed, fix.get().markers(),
                     fix.get().positionErrorMm());
             lastPose = smoothed;

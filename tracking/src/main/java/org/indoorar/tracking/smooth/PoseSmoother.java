@@ -6,9 +6,12 @@ import org.indoorar.common.geom.Vec3;
 import org.joml.Quaterniond;
 
 /**
- * Smooths the user's pose against flicker: a {@link OneEuroFilter} on the camera position, and the
- * same filter on the orientation written for rotations: the smoothed orientation moves toward the raw
- * one along the shortest arc (slerp) by the One Euro factor, its cutoff rising with the low-passed
+ * Smooths the user's pose against flicker without lagging behind it: a {@link ConstantVelocityFilter}
+ * (a Kalman filter of position and velocity) on the camera position, whose measurement noise is each
+ * frame's predicted error ({@code err_mm}) and which predicts the position from its velocity, so a
+ * steadily moving camera is followed without lag while a still one is averaged over many frames; and a
+ * One Euro filter on the orientation written for rotations: the smoothed orientation moves toward the
+ * raw one along the shortest arc (slerp) by the One Euro factor, its cutoff rising with the low-passed
  * angular speed (rad/s), so there is no wrap of angles and no quaternion double-cover trouble.
  *
  * <p>It restarts from the raw pose (no lag left over from before) on {@link #reset()}, which the
@@ -23,26 +26,36 @@ public final class PoseSmoother {
 
     /**
      * @param enabled        false: poses pass through unchanged
-     * @param posMinCutoffHz position cutoff when still, Hz; default 0.6
-     * @param posBeta        position cutoff rise, Hz per m/s; default 10 (walking at 1.4 m/s: 14.6 Hz, a
-     *                       time constant of 11 ms)
+     * @param stillAccel     the position filter's acceleration noise of a still camera, m/s^2 (its square
+     *                       over a second is the white-noise acceleration's spectral density); default 0.002 (a still
+     *                       camera averaged over about a second)
+     * @param accelPerSpeed  its rise with the filtered speed, m/s^2 per m/s; default 3 (walking at 1 m/s:
+     *                       3 m/s^2, the size of a walker's bob and sway)
+     * @param defaultErrMm   the measurement error of a pose given without one, mm (3-D RMS); default 3
      * @param rotMinCutoffHz orientation cutoff when still, Hz; default 0.6
      * @param rotBeta        orientation cutoff rise, Hz per rad/s; default 6
      * @param dCutoffHz      cutoff of the speed estimate, Hz; default 1.5
      * @param resetAfterMs   a gap longer than this between samples restarts the filter; default 500
      */
-    public record Settings(boolean enabled, double posMinCutoffHz, double posBeta, double rotMinCutoffHz,
-                           double rotBeta, double dCutoffHz, long resetAfterMs) {
-        public static final Settings DEFAULT = new Settings(true, 0.6, 10, 0.6, 6, 1.5, 500);
-        public static final Settings OFF = new Settings(false, 0.6, 10, 0.6, 6, 1.5, 500);
+    public record Settings(boolean enabled, double stillAccel, double accelPerSpeed, double defaultErrMm,
+                           double rotMinCutoffHz, double rotBeta, double dCutoffHz, long resetAfterMs) {
+        public static final Settings DEFAULT = new Settings(true, 0.0003, 3, 3, 0.6, 6, 1.5, 500);
+        public static final Settings OFF = DEFAULT.withEnabled(false);
+
+        public Settings {
+            if (!(stillAccel > 0) || !(accelPerSpeed >= 0) || !(defaultErrMm > 0) || resetAfterMs < 0) {
+                throw new IllegalArgumentException("invalid smoothing settings");
+            }
+        }
 
         public Settings withEnabled(boolean on) {
-            return new Settings(on, posMinCutoffHz, posBeta, rotMinCutoffHz, rotBeta, dCutoffHz, resetAfterMs);
+            return new Settings(on, stillAccel, accelPerSpeed, defaultErrMm, rotMinCutoffHz, rotBeta, dCutoffHz,
+                    resetAfterMs);
         }
     }
 
     private final Settings settings;
-    private final OneEuroFilter position;
+    private final ConstantVelocityFilter position;
     private Quaterniond smoothedQ;
     private Quaterniond lastRawQ;
     private double angularSpeed;
@@ -52,11 +65,23 @@ public final class PoseSmoother {
 
     public PoseSmoother(Settings settings) {
         this.settings = settings;
-        this.position = new OneEuroFilter(3, settings.posMinCutoffHz(), settings.posBeta(), settings.dCutoffHz());
+        this.position = new ConstantVelocityFilter(settings.stillAccel(), settings.accelPerSpeed());
     }
 
     public Settings settings() {
         return settings;
+    }
+
+    /**
+     * The position the filter predicts for {@code timeMs} from its last state (position and velocity),
+     * world metres; null before the first pose or after a reset.
+     */
+    public org.indoorar.common.geom.Vec3 predictPosition(long timeMs) {
+        if (!settings.enabled() || anchor == null || position.isEmpty()) {
+            return null;
+        }
+        double[] p = position.predict(timeMs);
+        return anchor.plus(new Vec3(p[0], p[1], p[2]));
     }
 
     /** Forgets the past. */
@@ -67,8 +92,16 @@ public final class PoseSmoother {
         lastMs = Long.MIN_VALUE;
     }
 
-    /** The smoothed pose for a raw pose at {@code timeMs}. */
+    /** The smoothed pose for a raw pose at {@code timeMs}, of the default error ({@link Settings#defaultErrMm()}). */
     public Pose smooth(Pose raw, long timeMs) {
+        return smooth(raw, timeMs, settings.defaultErrMm());
+    }
+
+    /**
+     * The smoothed pose for a raw pose at {@code timeMs} whose position has the predicted error
+     * {@code errMm} (3-D RMS, mm; NaN or not positive: the default).
+     */
+    public Pose smooth(Pose raw, long timeMs, double errMm) {
         if (!settings.enabled()) {
             return raw;
         }
@@ -82,7 +115,8 @@ public final class PoseSmoother {
             anchor = raw.position();
         }
         Vec3 off = raw.position().minus(anchor);
-        double[] p = position.filter(new double[] {off.x(), off.y(), off.z()}, timeMs);
+        double err = errMm > 0 && Double.isFinite(errMm) ? errMm : settings.defaultErrMm();
+        double[] p = position.filter(new double[] {off.x(), off.y(), off.z()}, err / 1000 / Math.sqrt(3), timeMs);
 
         Quaterniond q = raw.rotation().toJoml().normalize();
         if (smoothedQ == null) {

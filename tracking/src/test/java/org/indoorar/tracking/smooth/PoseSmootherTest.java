@@ -22,7 +22,8 @@ class PoseSmootherTest {
         int n = 0;
         for (int i = 0; i < 300; i++) {
             Vec3 noise = new Vec3(r.nextGaussian(), r.nextGaussian(), r.nextGaussian()).times(0.003);
-            Pose out = s.smooth(new Pose(START.plus(noise), Quat.IDENTITY), i * 33L);
+            // the filter weighs each pose by its predicted error: 3 mm a axis is 5.2 mm in 3-D
+            Pose out = s.smooth(new Pose(START.plus(noise), Quat.IDENTITY), i * 33L, 3 * Math.sqrt(3));
             if (i >= 60) {
                 sumRaw += noise.dot(noise);
                 Vec3 e = out.position().minus(START);
@@ -45,8 +46,9 @@ class PoseSmootherTest {
             truth = START.plus(new Vec3(speed * i / 30.0, 0, 0));
             out = s.smooth(new Pose(truth, Quat.IDENTITY), Math.round(i * 1000 / 30.0));
         }
-        // Three seconds into a steady walk the smoothed camera trails by under 3 cm (about 20 ms).
-        assertThat(truth.x() - out.position().x()).isBetween(0.0, 0.03);
+        // Three seconds into a steady walk the smoothed camera trails by under 3 cm (about 20 ms); the
+        // constant-velocity filter predicts the motion, so it does not trail at all (either side of 1 mm).
+        assertThat(truth.x() - out.position().x()).isBetween(-0.001, 0.03);
     }
 
     @Test
@@ -69,9 +71,16 @@ class PoseSmootherTest {
             s.smooth(new Pose(START, Quat.IDENTITY), i * 33L);
         }
         Pose far = new Pose(START.plus(new Vec3(5, 0, 0)), Quat.of(new Quaterniond().rotationZ(1)));
-        // Without a reset the filter follows a sudden 5 m jump most of the way at once (its speed term),
-        // but not exactly...
-        assertThat(s.smooth(far, 30 * 33L).position().distance(far.position())).isBetween(1e-3, 0.5);
+        // A sudden 5 m jump is not a motion the filter's prediction allows (beyond its jump gate): it
+        // restarts at the raw position...
+        assertThat(s.smooth(far, 30 * 33L).position().distance(far.position())).isLessThan(1e-9);
+        // ... and a 20 mm step (a start) is followed most of the way within a few frames, not exactly at once.
+        Pose step = new Pose(far.position().plus(new Vec3(0.02, 0, 0)), far.rotation());
+        Pose after = null;
+        for (int i = 1; i <= 3; i++) {
+            after = s.smooth(step, 30 * 33L + 33L * i);
+        }
+        assertThat(after.position().distance(step.position())).isBetween(1e-5, 0.01);
         // ... after a gap longer than resetAfterMs it restarts at the raw pose.
         assertThat(s.smooth(far, 30 * 33L + 2000).position()).isEqualTo(far.position());
         s.reset();
