@@ -122,6 +122,10 @@ public final class TrackingPipeline implements AutoCloseable {
     private long lastSeenMs;
     /** The last unsmoothed user pose in the world, to predict markers seen for the first time. */
     private Pose lastRawPose;
+    /** The motion model: a constant-velocity filter of the raw positions, as offsets from {@link #motionAnchor}. */
+    private final org.indoorar.tracking.smooth.ConstantVelocityFilter motion =
+            new org.indoorar.tracking.smooth.ConstantVelocityFilter(0.5, 3);
+    private org.indoorar.common.geom.Vec3 motionAnchor;
 
     /**
      * @param library    the markers (their dictionary is the detector's) and the tracking scale
@@ -166,6 +170,8 @@ public final class TrackingPipeline implements AutoCloseable {
         state = TrackingState.SEARCHING;
         lastPose = null;
         lastRawPose = null;
+        motion.reset();
+        motionAnchor = null;
     }
 
     /**
@@ -208,12 +214,26 @@ public final class TrackingPipeline implements AutoCloseable {
             if (prev != null && frame.timeMs() - prev.timeMs() <= settings.previousFrameMaxAgeMs()) {
                 p = MarkerPoseEstimator.resolve(p, prev.cameraFromMarker(), MarkerPose.Choice.PREVIOUS_FRAME);
             } else if (lastRawPose != null && frame.timeMs() - lastSeenMs <= settings.previousFrameMaxAgeMs()) {
-                p = resolveFromUserPose(p, entry.get(), lastRawPose);
+                p = resolveFromUserPose(p, entry.get(), predictedUserPose(frame.timeMs()));
             }
             if (p.choice() == MarkerPose.Choice.AMBIGUOUS && detections.size() == 1) {
                 p = resolveUpright(p, entry.get());
             }
             obs.add(new JointPoseEstimator.Observation(entry.get(), d, p));
+        }
+        if (obs.size() == 1 && lastRawPose != null && frame.timeMs() - lastSeenMs <= settings.previousFrameMaxAgeMs()
+                && obs.get(0).marker().rotation().equals(org.indoorar.common.geom.Vec3.ZERO)
+                && obs.get(0).pose().alternative() != null
+                && obs.get(0).pose().choice() != MarkerPose.Choice.REPROJECTION) {
+            // A lone ambiguous marker: where the motion model puts the camera now decides (the marker's own
+            // previous pose may itself have been a lone guess).
+            JointPoseEstimator.Observation o = obs.get(0);
+            Pose predicted = Pose.of(o.marker().cameraFromMarker(predictedUserPose(frame.timeMs())));
+            // a newly seen marker keeps its reason (the user's last pose, now with the motion model's position)
+            MarkerPose.Choice why = o.pose().choice() == MarkerPose.Choice.LAST_USER_POSE
+                    ? MarkerPose.Choice.LAST_USER_POSE : MarkerPose.Choice.MOTION_MODEL;
+            MarkerPose q = MarkerPoseEstimator.resolveByPose(o.pose(), predicted, why);
+            obs.set(0, new JointPoseEstimator.Observation(o.marker(), o.detection(), q));
         }
         long t3 = System.nanoTime();
 
@@ -232,7 +252,16 @@ public final class TrackingPipeline implements AutoCloseable {
             row = new TrackedPose(frame.index(), frame.timeMs(), true, smoothed, fix.get().markers(),
                     fix.get().positionErrorMm());
             lastPose = smoothed;
+            if (state == TrackingState.LOST || state == TrackingState.SEARCHING
+                    || frame.timeMs() - lastSeenMs > settings.previousFrameMaxAgeMs()) {
+                motion.reset();
+                motionAnchor = null;
+            }
             lastRawPose = fix.get().userInWorld();
+            motion.filter(new double[] {lastRawPose.position().x() - motionAnchor().x(),
+                    lastRawPose.position().y() - motionAnchor().y(), lastRawPose.position().z() - motionAnchor().z()},
+                    fix.get().positionErrorMm() > 0 && Double.isFinite(fix.get().positionErrorMm())
+                            ? fix.get().positionErrorMm() / 1000 / Math.sqrt(3) : 0.003, frame.timeMs());
             lastSeenMs = frame.timeMs();
             state = TrackingState.TRACKING;
             for (Map.Entry<Integer, MarkerPose> e : fix.get().markerPoses().entrySet()) {
@@ -249,6 +278,27 @@ public final class TrackingPipeline implements AutoCloseable {
         StageTimes times = new StageTimes(detectMs, found.readMs(), found.refineMs(), (t3 - t2) / 1e6,
                 (t4 - t3) / 1e6, (t5 - t4) / 1e6);
         return new FrameResult(row, state, lastPose, detections, fix.orElse(null), times, 0);
+    }
+
+    /** The origin of the motion model's offsets: the first raw position since the last reset. */
+    private org.indoorar.common.geom.Vec3 motionAnchor() {
+        if (motionAnchor == null) {
+            motionAnchor = lastRawPose.position();
+        }
+        return motionAnchor;
+    }
+
+    /**
+     * The user's pose the motion model predicts for {@code timeMs}: the last raw position moved on by
+     * the filtered velocity (a constant-velocity filter of the raw fixes, whether or not the output is
+     * smoothed), with the last raw orientation.
+     */
+    private Pose predictedUserPose(long timeMs) {
+        if (motion.isEmpty() || motionAnchor == null || timeMs - lastSeenMs > settings.previousFrameMaxAgeMs()) {
+            return lastRawPose;
+        }
+        double[] p = motion.predict(timeMs);
+        return new Pose(motionAnchor.plus(new org.indoorar.common.geom.Vec3(p[0], p[1], p[2])), lastRawPose.rotation());
     }
 
     /** The shortest side of a detection's quadrilateral, pixels. */

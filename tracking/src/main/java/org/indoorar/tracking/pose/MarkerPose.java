@@ -34,6 +34,11 @@ public record MarkerPose(int markerId, Pose cameraFromMarker, double reprojectio
          */
         LAST_USER_POSE,
         /**
+         * Both reproject alike and the marker is alone in its frame: the one nearer (in rotation and camera
+         * position) the pose the motion model predicts for this frame from the user's recent raw poses.
+         */
+        MOTION_MODEL,
+        /**
          * Both reproject alike and nothing else is known (a lone marker on first sight): the one that
          * holds the camera nearer upright (image up nearer world up), as a person holds a tablet.
          */

@@ -134,4 +134,27 @@ public final class MarkerPoseEstimator {
         double b = pose.alternative().rotation().angleTo(predicted.rotation());
         return b < a ? pose.swapped(source) : pose.because(source);
     }
+
+    /**
+     * Resolves an ambiguous pose with a predicted whole pose T_CM (the motion model's): the solution
+     * nearer the prediction in rotation (radians) plus camera position in the marker frame (relative to
+     * the distance). The two IPPE solutions of an oblique marker put the camera on either side of the
+     * line of sight, so where the camera is expected to be tells them apart even when their rotations
+     * differ by little.
+     */
+    public static MarkerPose resolveByPose(MarkerPose pose, Pose predicted, MarkerPose.Choice source) {
+        if (pose.alternative() == null || pose.choice() == MarkerPose.Choice.REPROJECTION) {
+            return pose;
+        }
+        double a = poseDistance(pose.cameraFromMarker(), predicted);
+        double b = poseDistance(pose.alternative(), predicted);
+        return b < a ? pose.swapped(source) : pose.because(source);
+    }
+
+    private static double poseDistance(Pose cm, Pose predicted) {
+        org.joml.Vector3d c1 = cm.toMatrix().invert().getTranslation(new org.joml.Vector3d());
+        org.joml.Vector3d c2 = predicted.toMatrix().invert().getTranslation(new org.joml.Vector3d());
+        double d = Math.max(0.1, c2.length());
+        return cm.rotation().angleTo(predicted.rotation()) + c1.distance(c2) / d;
+    }
 }
