@@ -95,6 +95,7 @@ public final class WorldPoseSolver {
         double e = o.pose().reprojectionErrorPx();
         double sigmaPx = PoseUncertainty.cornerSigmaPx(4 * e * e, 4);
         double s = PoseUncertainty.positionSigmaMetres(o.pose().cameraFromMarker(), xyz, intrinsics, sigmaPx);
+        s = PoseUncertainty.withAmbiguity(s, o.pose(), sigmaPx);
         Vec3 sc = entry(o).scale();
         double scale = Math.max(Math.abs(sc.x()), Math.max(Math.abs(sc.y()), Math.abs(sc.z())));
         return s * 1000 * library.trackingScale() * scale;

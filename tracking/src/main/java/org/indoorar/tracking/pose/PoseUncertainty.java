@@ -27,7 +27,7 @@ import org.joml.Quaterniond;
 public final class PoseUncertainty {
 
     /** The corners' noise floor, pixels per coordinate, the prior of {@link #cornerSigmaPx}. */
-    public static final double PRIOR_CORNER_SIGMA_PX = 0.15;
+    public static final double PRIOR_CORNER_SIGMA_PX = 0.05;
 
     /** The prior's weight, in degrees of freedom. */
     public static final double PRIOR_DOF = 4;
@@ -89,6 +89,28 @@ public final class PoseUncertainty {
         }
         double trace = inv[0][0] + inv[1][1] + inv[2][2];
         return trace > 0 ? sigmaPx * Math.sqrt(trace) : Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * A lone marker's error with its IPPE ambiguity: the linearized error {@code sigmaMetres} describes
+     * the chosen solution's valley only, while the other solution, if it reprojects nearly as well, is
+     * a second explanation of the same corners. With p its probability under Gaussian corner noise of
+     * {@code sigmaPx} (from the difference of the two solutions' squared reprojection errors over the
+     * four corners), the error is sqrt(sigma^2 + p |C1 - C2|^2), C the camera centres of the two
+     * solutions in the marker frame, metres.
+     */
+    public static double withAmbiguity(double sigmaMetres, MarkerPose pose, double sigmaPx) {
+        if (pose.alternative() == null || !Double.isFinite(pose.alternativeErrorPx())) {
+            return sigmaMetres;
+        }
+        double dss = 4 * (pose.alternativeErrorPx() * pose.alternativeErrorPx()
+                - pose.reprojectionErrorPx() * pose.reprojectionErrorPx());
+        double z = dss / (2 * sigmaPx * sigmaPx);
+        double p = z > 50 ? 0 : 1 / (1 + Math.exp(z));
+        org.joml.Vector3d c1 = pose.cameraFromMarker().toMatrix().invert().getTranslation(new org.joml.Vector3d());
+        org.joml.Vector3d c2 = pose.alternative().toMatrix().invert().getTranslation(new org.joml.Vector3d());
+        double d = c1.distance(c2);
+        return Math.sqrt(sigmaMetres * sigmaMetres + p * d * d);
     }
 
     /** The image points with parameter {@code p} (C x, y, z; then rotation about camera x, y, z) moved by {@code h}. */

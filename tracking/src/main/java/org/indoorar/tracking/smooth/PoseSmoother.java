@@ -39,7 +39,7 @@ public final class PoseSmoother {
      */
     public record Settings(boolean enabled, double stillAccel, double accelPerSpeed, double defaultErrMm,
                            double rotMinCutoffHz, double rotBeta, double dCutoffHz, long resetAfterMs) {
-        public static final Settings DEFAULT = new Settings(true, 0.0003, 3, 3, 0.6, 6, 1.5, 500);
+        public static final Settings DEFAULT = new Settings(true, 0.003, 3, 3, 0.6, 6, 1.5, 500);
         public static final Settings OFF = DEFAULT.withEnabled(false);
 
         public Settings {
