@@ -32,8 +32,11 @@ import org.opencv.core.Mat;
  * and keep the tracking state (Figure 3.6 of the thesis).
  *
  * <p>Ambiguity of each marker's pose: the solution consistent with the other markers (the joint
- * pose) wins; failing that, the one nearer this marker's pose in the previous frame (within
- * {@link Settings#previousFrameMaxAgeMs()}); failing that, the lower reprojection error.
+ * pose) wins; a marker alone in its frame takes the one nearer the pose the motion model (a
+ * constant-velocity filter of the raw fixes) predicts for this frame; failing that, the one nearer this
+ * marker's pose in the previous frame (within {@link Settings#previousFrameMaxAgeMs()}); failing that,
+ * the camera held upright, then the lower reprojection error. Each fix carries its predicted error
+ * ({@link TrackedPose#errMm()}), which also weighs it in the smoother.
  *
  * <p>State: {@link TrackingState#TRACKING} while library markers give a pose;
  * {@link TrackingState#HOLDING} and then, after {@link Settings#lostAfterMs()} without one,

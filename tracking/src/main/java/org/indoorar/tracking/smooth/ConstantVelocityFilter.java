@@ -14,6 +14,11 @@ package org.indoorar.tracking.smooth;
  * prediction's covariance is widened by that factor before the update, so the filter catches up within
  * a frame or two instead of trailing. A jump beyond {@link #JUMP_GATE} of the prediction restarts it.
  *
+ * <p>Measurement noise: the variance given with each sample (the tracker's predicted error), but not
+ * more than the samples' own scatter about the prediction (a running mean over about 20 frames of the
+ * squared innovation less the prediction's variance): a predicted error that is mostly bias, shared by
+ * consecutive frames, does not make the filter smooth away a hand-held camera's real tremor.
+ *
  * <p>Units: metres, seconds (time in ms). Mutable, used by one thread (the tracker's).
  */
 public final class ConstantVelocityFilter {
@@ -43,6 +48,12 @@ public final class ConstantVelocityFilter {
     private double[] pvv;
     private long lastMs;
     private double lastNis;
+    /** Running mean of the squared innovation a axis, and it less the prediction's variance: the measurements' scatter. */
+    private double innovationSq;
+    private double innovationVar;
+
+    /** The weight of a new innovation in the running mean of the squared innovations (about 20 frames). */
+    public static final double INNOVATION_WEIGHT = 0.05;
 
     /**
      * @param stillAccel    acceleration noise of a still target, m/s^2
@@ -88,6 +99,11 @@ public final class ConstantVelocityFilter {
             throw new IllegalArgumentException("expected 3 values, got " + z.length);
         }
         double r = sigma * sigma;
+        if (x != null && innovationVar > 0) {
+            // the measurements' own scatter, when it is smaller than their predicted error (which also holds
+            // their bias): a pose that does not move between frames is not smoothed for an error it shares
+            r = Math.min(r, Math.max(r * 0.01, innovationVar));
+        }
         if (x == null) {
             start(z, r, timeMs);
             return x.clone();
@@ -121,6 +137,15 @@ public final class ConstantVelocityFilter {
         boolean maneuver = nis > SINGLE_MANEUVER_GATE || (nis > MANEUVER_GATE && lastNis > MANEUVER_GATE);
         lastNis = nis;
         double widen = maneuver ? nis / 3 : 1;
+        double y2 = 0;
+        double pp = 0;
+        for (int i = 0; i < 3; i++) {
+            double y = z[i] - px[i];
+            y2 += y * y / 3;
+            pp += ppxx[i] / 3;
+        }
+        innovationSq = innovationSq == 0 ? y2 : innovationSq + INNOVATION_WEIGHT * (y2 - innovationSq);
+        innovationVar = Math.max(0, innovationSq - pp);
         for (int i = 0; i < 3; i++) {
             double a = ppxx[i] * widen;
             double b = ppxv[i] * widen;
@@ -147,5 +172,7 @@ public final class ConstantVelocityFilter {
         pvv = new double[] {1, 1, 1};
         lastMs = timeMs;
         lastNis = 0;
+        innovationSq = 0;
+        innovationVar = 0;
     }
 }

@@ -27,8 +27,8 @@ public final class PoseSmoother {
     /**
      * @param enabled        false: poses pass through unchanged
      * @param stillAccel     the position filter's acceleration noise of a still camera, m/s^2 (its square
-     *                       over a second is the white-noise acceleration's spectral density); default 0.002 (a still
-     *                       camera averaged over about a second)
+     *                       over a second is the white-noise acceleration's spectral density); default 0.003 (a still
+     *                       camera averaged over some tenths of a second, a hand-held one's tremor followed)
      * @param accelPerSpeed  its rise with the filtered speed, m/s^2 per m/s; default 3 (walking at 1 m/s:
      *                       3 m/s^2, the size of a walker's bob and sway)
      * @param defaultErrMm   the measurement error of a pose given without one, mm (3-D RMS); default 3

@@ -95,6 +95,13 @@ class SmoothingLagTest {
      */
     @Test
     void aHandHeldCameraTwoMetresAwayJittersAtMostHalfAMillimetreAgainstItsTruth() {
+        // the error the tracker predicts there (2 mm) also holds its bias (1.7 mm); the scatter is 0.5 mm
+        for (double given : new double[] {0.5, 2.0}) {
+            handHeld(given);
+        }
+    }
+
+    private static void handHeld(double givenErrMm) {
         PoseSmoother s = new PoseSmoother(PoseSmoother.Settings.DEFAULT);
         Random r = new Random(5);
         double errMm = 0.5;
@@ -110,14 +117,15 @@ class SmoothingLagTest {
                     a * (Math.sin(2 * Math.PI * 3.7 * t + 2) + Math.sin(2 * Math.PI * 8.3 * t + 3) + Math.sin(2 * Math.PI * 11 * t)));
             Vec3 truth = START.plus(tremor);
             Vec3 noise = new Vec3(r.nextGaussian(), r.nextGaussian(), r.nextGaussian()).times(sigma);
-            Pose p = s.smooth(new Pose(truth.plus(noise), Quat.IDENTITY), Math.round(t * 1000), errMm);
+            Pose p = s.smooth(new Pose(truth.plus(noise), Quat.IDENTITY), Math.round(t * 1000), givenErrMm);
             if (i >= 60) {
                 off.add(START.plus(p.position().minus(truth)));
                 rawOff.add(START.plus(noise));
             }
         }
         double jitter = jitterMm(off);
-        System.out.printf("hand-held, err %.1f mm: raw jitter %.2f, smoothed %.2f mm RMS%n", errMm, jitterMm(rawOff), jitter);
+        System.out.printf("hand-held, scatter %.1f mm given as %.1f: raw jitter %.2f, smoothed %.2f mm RMS%n", errMm,
+                givenErrMm, jitterMm(rawOff), jitter);
         assertThat(jitter).isLessThanOrEqualTo(0.5);
     }
 
