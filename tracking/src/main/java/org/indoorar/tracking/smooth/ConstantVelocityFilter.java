@@ -51,6 +51,7 @@ public final class ConstantVelocityFilter {
     /** Running mean of the squared innovation a axis, and it less the prediction's variance: the measurements' scatter. */
     private double innovationSq;
     private double innovationVar;
+    private double excess;
 
     /** The weight of a new innovation in the running mean of the squared innovations (about 20 frames). */
     public static final double INNOVATION_WEIGHT = 0.05;
@@ -117,6 +118,11 @@ public final class ConstantVelocityFilter {
         lastMs = timeMs;
         double accel = stillAccel + accelPerSpeed * Math.max(0, speed() - STILL_SPEED);
         double q = accel * accel;
+        if (excess > 1) {
+            // the samples scatter about the prediction more than the model says: a motion it does not know
+            // (a hand's tremor), so the model lets the position move more
+            q *= Math.min(1e4, excess * excess * excess);
+        }
         double[] px = new double[3];
         double[] ppxx = new double[3];
         double[] ppxv = new double[3];
@@ -146,6 +152,7 @@ public final class ConstantVelocityFilter {
         }
         innovationSq = innovationSq == 0 ? y2 : innovationSq + INNOVATION_WEIGHT * (y2 - innovationSq);
         innovationVar = Math.max(0, innovationSq - pp);
+        excess = innovationSq / (pp + r);
         for (int i = 0; i < 3; i++) {
             double a = ppxx[i] * widen;
             double b = ppxv[i] * widen;
@@ -174,5 +181,6 @@ public final class ConstantVelocityFilter {
         lastNis = 0;
         innovationSq = 0;
         innovationVar = 0;
+        excess = 0;
     }
 }
