@@ -104,7 +104,7 @@ class TrackingSessionTest {
      * w.avi --out w.csv --preview p.avi}. The same recording, library and camera files made here give
      * the same bytes through the session. (Written again when the joint pose, the predicted error column
      * err_mm and the predicting smoother came: against the truth the rows moved from 13 mm median error,
-     * the One Euro filter's lag at 1 m/s and 10 frames a second, to 4.5 mm.)
+     * the One Euro filter's lag at 1 m/s and 10 frames a second, to 4.4 mm.)
      */
     @Test
     void aRecordingGivesTheRowsTheCommandWroteBeforeTheSession() throws Exception {
