@@ -131,6 +131,39 @@ class PoseCsvTest {
                 .hasMessageContaining("err.csv:1:1: the header must be");
     }
 
+    /**
+     * The tracker's err_mm column: read from a file written by hand (3.2, empty, absent), written back
+     * through the writer with the column and read again; a file without it reads NaN; a bad value is an
+     * error at its column.
+     */
+    @Test
+    void theErrorColumnIsReadWrittenAndCheckedAndOldFilesStayReadable() throws Exception {
+        Path f = dir.resolve("e.csv");
+        Files.writeString(f, PoseCsv.HEADER_WITH_ERROR + "\n"
+                + "0,0,1,300000.5,5039511.25,30,1,0,0,0,4;7,3.2\n"
+                + "1,33,1,300000.5,5039511.25,30,1,0,0,0,4,\n"
+                + "2,66,0,,,,,,,,,\n");
+        List<TrackedPose> t = PoseCsv.read(f);
+        assertThat(t.get(0).errMm()).isEqualTo(3.2);
+        assertThat(t.get(1).errMm()).isNaN();
+        assertThat(t.get(2).errMm()).isNaN();
+        Path back = dir.resolve("back.csv");
+        try (PoseCsvWriter w = new PoseCsvWriter(back, true)) {
+            t.forEach(w::write);
+        }
+        assertThat(Files.readAllLines(back)).containsExactly(PoseCsv.HEADER_WITH_ERROR,
+                "0,0,1,300000.500000,5039511.250000,30.000000,1.000000000,0.000000000,0.000000000,0.000000000,4;7,3.20",
+                "1,33,1,300000.500000,5039511.250000,30.000000,1.000000000,0.000000000,0.000000000,0.000000000,4,",
+                "2,66,0,,,,,,,,,");
+        assertThat(PoseCsv.read(back)).isEqualTo(t);
+        Path old = dir.resolve("old.csv");
+        Files.writeString(old, PoseCsv.HEADER + "\n0,0,1,300000.5,5039511.25,30,1,0,0,0,4\n");
+        assertThat(PoseCsv.read(old).get(0).errMm()).isNaN();
+        Files.writeString(f, PoseCsv.HEADER_WITH_ERROR + "\n0,0,1,300000.5,5039511.25,30,1,0,0,0,4,-1\n");
+        assertThatThrownBy(() -> PoseCsv.read(f)).isInstanceOf(InputException.class)
+                .hasMessageContaining("e.csv:2:40: err_mm must be empty or a number of 0 or more");
+    }
+
     /** An endless input (a pipe, /dev/zero) ended in an OutOfMemoryError; it stops at the stated limit. */
     @Test
     void aPoseCsvHasASizeLimit() throws Exception {
