@@ -122,7 +122,7 @@ public final class DbImportCommand implements Callable<Integer> {
     }
 
     /** The records folder of a campus folder: campus.properties' {@code records}, else DIR/records. */
-    static Path recordsFolder(Path campus) {
+    public static Path recordsFolder(Path campus) {
         String records = properties(campus).getProperty("records", "records").strip();
         Path dir = campus.resolve(records);
         if (!Files.isDirectory(dir)) {

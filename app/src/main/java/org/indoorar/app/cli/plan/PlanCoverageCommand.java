@@ -13,12 +13,19 @@ import java.util.concurrent.Callable;
 import javax.imageio.ImageIO;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
+import org.indoorar.app.cli.db.DbImportCommand;
+import org.indoorar.app.cli.db.DbOptions;
 import org.indoorar.app.cli.library.Libraries;
+import org.indoorar.common.geom.Vec3;
 import org.indoorar.common.io.AtomicFiles;
 import org.indoorar.common.io.OutputPaths;
 import org.indoorar.common.pose.PoseCsv;
 import org.indoorar.common.pose.TrackedPose;
 import org.indoorar.config.library.MarkerLibrary;
+import org.indoorar.data.FacilityDatabase;
+import org.indoorar.data.Records;
+import org.indoorar.data.route.NavGraph;
+import org.indoorar.data.route.Route;
 import org.indoorar.gis.GisDataException;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.layer.Feature;
@@ -30,6 +37,7 @@ import org.indoorar.markers.range.RangeModel;
 import org.indoorar.tracking.camera.CameraIntrinsics;
 import org.indoorar.tracking.camera.IntrinsicsFiles;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
@@ -48,14 +56,38 @@ import picocli.CommandLine.Model.CommandSpec;
                 "",
                 "Example:",
                 "  indoorar plan coverage --library markers.xml --path walk-truth.csv \\",
-                "      --camera phone.yml --out coverage.png --compare walk-tracked.csv"})
+                "      --camera phone.yml --out coverage.png --compare walk-tracked.csv",
+                "  indoorar plan coverage --campus data/sample/campus --route 'EV 5.101,exit' \\",
+                "      --library data/sample/campus/markers.xml --out coverage.png"})
 public final class PlanCoverageCommand implements Callable<Integer> {
 
     @Option(names = "--library", required = true, paramLabel = "FILE", description = "The marker library.")
     Path library;
 
-    @Option(names = "--path", required = true, paramLabel = "CSV", description = "The camera path (pose CSV).")
+    @Option(names = "--path", paramLabel = "CSV", description = "The camera path (pose CSV); or --route.")
     Path path;
+
+    @Option(names = "--route", paramLabel = "FROM,TO",
+            description = "Instead of --path: the route over the navigation graph from destination FROM to destination TO "
+                    + "(names as in the database, e.g. 'EV 5.101'; TO 'exit' for the closest exit), walked at --speed "
+                    + "with the camera at --eye-height, looking ahead. The graph is the database's (--db) or a campus "
+                    + "folder's records (--campus).")
+    String route;
+
+    @Option(names = "--campus", paramLabel = "DIR",
+            description = "With --route: the campus folder whose records hold the navigation graph (read into memory).")
+    Path campus;
+
+    @Mixin
+    DbOptions db;
+
+    @Option(names = "--eye-height", defaultValue = "1.55", paramLabel = "M",
+            description = "With --route: the camera's height above the floor (default ${DEFAULT-VALUE} m).")
+    double eyeHeight;
+
+    @Option(names = "--speed", defaultValue = "1.0", paramLabel = "M/S",
+            description = "With --route: walking speed (default ${DEFAULT-VALUE} m/s).")
+    double speed;
 
     @Option(names = "--camera", paramLabel = "FILE",
             description = "Camera intrinsics; default an ideal 640x480 camera with a 60 degree field of view.")
@@ -98,9 +130,14 @@ public final class PlanCoverageCommand implements Callable<Integer> {
         if (w < 320 || h < 240 || w > 8000 || h > 8000) {
             throw new UserError("--size " + size + ": from 320x240 to 8000x8000");
         }
-        List<OutputPaths.Named> inputs = new ArrayList<>(List.of(OutputPaths.named("--library", library),
-                OutputPaths.named("--path", path)));
-        for (Path p : Arrays.asList(camera, gis, rangeModel, compare)) {
+        if ((path == null) == (route == null)) {
+            throw new UserError("give one of --path CSV and --route FROM,TO");
+        }
+        if (route == null && campus != null) {
+            throw new UserError("--campus is for --route");
+        }
+        List<OutputPaths.Named> inputs = new ArrayList<>(List.of(OutputPaths.named("--library", library)));
+        for (Path p : Arrays.asList(path, camera, gis, rangeModel, compare)) {
             if (p != null) {
                 inputs.add(OutputPaths.named("input", p));
             }
@@ -109,7 +146,8 @@ public final class PlanCoverageCommand implements Callable<Integer> {
         MarkerLibrary lib = Libraries.load(library);
         CameraIntrinsics k = camera == null ? CameraIntrinsics.ideal(640, 480, 60) : IntrinsicsFiles.read(camera);
         RangeModel model = rangeModel == null ? RangeModel.standard() : RangeModel.read(rangeModel);
-        List<TrackedPose> poses = PoseCsv.read(path);
+        List<TrackedPose> poses = path != null ? PoseCsv.read(path) : routeWalk(spec.commandLine().getOut());
+        String walked = path != null ? path.getFileName().toString() : "the route " + route;
         List<Feature> plan = null;
         if (gis != null) {
             try {
@@ -125,12 +163,12 @@ public final class PlanCoverageCommand implements Callable<Integer> {
         }
         CoveragePlanner.Plan p = new CoveragePlanner(lib, k, model).plan(poses);
         if (p.steps().isEmpty()) {
-            throw new UserError(path + ": no tracked pose to walk");
+            throw new UserError(walked + ": no tracked pose to walk");
         }
         PrintWriter o = spec.commandLine().getOut();
         List<CoveragePlanner.Step> steps = p.steps();
         double length = steps.get(steps.size() - 1).alongM();
-        o.printf(Locale.ROOT, "%s: %d poses, %.1f m, %.1f s; camera %dx%d fx %.1f px; %d markers%n", path, steps.size(),
+        o.printf(Locale.ROOT, "%s: %d poses, %.1f m, %.1f s; camera %dx%d fx %.1f px; %d markers%n", walked, steps.size(),
                 length, (steps.get(steps.size() - 1).timeMs() - steps.get(0).timeMs()) / 1000.0, k.width(), k.height(),
                 k.fx(), lib.size());
         o.printf(Locale.ROOT, "covered: %.1f %% of the poses; %d gap%s%n", 100 * p.coveredShare(), p.gaps().size(),
@@ -170,7 +208,7 @@ public final class PlanCoverageCommand implements Callable<Integer> {
             }
         }
         var img = CoverageImage.draw(p, lib, model, k.fx(), plan, w, h, "Coverage: " + library.getFileName() + " along "
-                + path.getFileName());
+                + walked);
         AtomicFiles.write(out, t -> {
             if (!ImageIO.write(img, "png", t.toFile())) {
                 throw new IOException("no PNG writer");
@@ -179,5 +217,35 @@ public final class PlanCoverageCommand implements Callable<Integer> {
         o.println("wrote " + out);
         o.flush();
         return ExitCodes.OK;
+    }
+
+    /** The walk of {@code --route}: the route between two destinations, over the database's graph. */
+    private List<TrackedPose> routeWalk(PrintWriter o) throws IOException {
+        int comma = route.lastIndexOf(',');
+        if (comma <= 0 || comma == route.length() - 1) {
+            throw new UserError("--route " + route + ": expected FROM,TO (two destination names, TO may be 'exit')");
+        }
+        String fromName = route.substring(0, comma).strip();
+        String toName = route.substring(comma + 1).strip();
+        String url = campus != null ? "jdbc:h2:mem:plan-" + java.util.UUID.randomUUID() : db.url();
+        try (FacilityDatabase d = FacilityDatabase.open(url)) {
+            if (campus != null) {
+                d.seedIfEmpty(DbImportCommand.recordsFolder(campus));
+            }
+            Records.Destination from = d.destinations().stream()
+                    .filter(x -> x.name().equalsIgnoreCase(fromName) || fromName.equals(x.elementId())).findFirst()
+                    .orElseThrow(() -> new UserError("--route: no destination '" + fromName + "' (see the destinations "
+                            + "of the database or the campus records)"));
+            NavGraph g = d.navGraph();
+            Vec3 start = g.point(from.nodeId());
+            Route r = toName.equalsIgnoreCase("exit") ? d.routeToExit(start) : d.routeTo(start, toName);
+            o.printf(Locale.ROOT, "route %s -> %s: %.2f m over %d nodes%n", from.name(), r.destination(), r.lengthM(),
+                    r.nodeIds().size());
+            try {
+                return RouteWalk.walk(r.points(), eyeHeight, speed, 30);
+            } catch (IllegalArgumentException e) {
+                throw new UserError("--route " + route + ": " + e.getMessage());
+            }
+        }
     }
 }
