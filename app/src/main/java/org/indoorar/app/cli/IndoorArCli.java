@@ -40,6 +40,7 @@ import picocli.CommandLine.ScopeType;
                 org.indoorar.app.cli.video.SynthVideoCommand.class,
                 org.indoorar.app.cli.track.TrackCommand.class,
                 org.indoorar.app.cli.render.RenderCommand.class,
+                org.indoorar.app.cli.sample.SampleCommand.class,
                 CommandLine.HelpCommand.class,
         })
 public final class IndoorArCli implements Runnable {

@@ -1,0 +1,16 @@
+%YAML:1.0
+---
+image_width: 640
+image_height: 480
+camera_matrix: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 532.5694343521658, 0., 319.5, 0., 
+       532.5694343521658, 239.5, 0., 0., 
+       1. ]
+distortion_coefficients: !!opencv-matrix
+   rows: 1
+   cols: 0
+   dt: d
+   data: [ ]
