@@ -35,13 +35,13 @@ final class FloorPlan {
 
     /** How a part is drawn: a material and, where it helps the camera, a generated texture. */
     enum Look {
-        WALL("wall.png", 1.0, "0.93 0.91 0.86"),
+        WALL("wall.png", 1.0, "0.66 0.65 0.62"),
         CORRIDOR_FLOOR("terrazzo.png", 1.0, "0.6 0.6 0.6"),
         ROOM_FLOOR(null, 0, "0.45 0.50 0.58"),
-        CEILING("ceiling.png", 1.2, "0.96 0.96 0.95"),
+        CEILING("ceiling.png", 1.2, "0.72 0.72 0.72"),
         DOOR("door.png", 1.0, "0.70 0.52 0.34"),
         FRAME(null, 0, "0.30 0.30 0.32"),
-        COLUMN("concrete.png", 1.0, "0.78 0.77 0.75"),
+        COLUMN("concrete.png", 1.0, "0.62 0.62 0.6"),
         STEEL(null, 0, "0.72 0.74 0.76"),
         EXIT_DOOR(null, 0, "0.62 0.10 0.10"),
         EXIT_SIGN(null, 0, "0.05 0.75 0.25"),
