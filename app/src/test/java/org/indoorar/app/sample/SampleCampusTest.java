@@ -101,6 +101,33 @@ class SampleCampusTest {
     }
 
     @Test
+    void theToolsShowTheCampusInTheWorld() {
+        org.indoorar.app.cli.CliRun info = org.indoorar.app.cli.CliRun.of("model", "info",
+                CAMPUS.resolve(SampleCampus.MODEL).toString());
+        assertThat(info.exitCode()).as(info.err()).isZero();
+        // the placed box: inside the EV footprint's box (E 298646 .. 298764, N 5039476 .. 5039574), on level 5
+        Matcher m = Pattern.compile("bounds \\(placed, world, m\\): E ([0-9.]+) \\.\\. ([0-9.]+), N ([0-9.]+) \\.\\. "
+                + "([0-9.]+), H ([0-9.]+) \\.\\. ([0-9.]+)").matcher(info.out());
+        assertThat(m.find()).as(info.out()).isTrue();
+        assertThat(Double.parseDouble(m.group(1))).isGreaterThan(298646);
+        assertThat(Double.parseDouble(m.group(2))).isLessThan(298764);
+        assertThat(Double.parseDouble(m.group(3))).isGreaterThan(5039476);
+        assertThat(Double.parseDouble(m.group(4))).isLessThan(5039574);
+        assertThat(Double.parseDouble(m.group(6))).isEqualTo(63.8 + FloorPlan.SLAB_UNDERSIDE_H,
+                org.assertj.core.data.Offset.offset(1e-3));
+        assertThat(info.out()).contains("  EV5-DUCT-S1\n").contains("  EV5-MK-13\n");
+        org.indoorar.app.cli.CliRun gis = org.indoorar.app.cli.CliRun.of("gis", "info",
+                CAMPUS.resolve(SampleCampus.FOOTPRINTS).toString());
+        assertThat(gis.exitCode()).as(gis.err()).isZero();
+        assertThat(gis.out()).contains("features:   35 (35 Polygon)").contains("role:       buildings");
+        assertThat(gis.err()).doesNotContain("warning");
+        org.indoorar.app.cli.CliRun lib = org.indoorar.app.cli.CliRun.of("library", "validate",
+                CAMPUS.resolve(SampleCampus.LIBRARY).toString());
+        assertThat(lib.exitCode()).as(lib.err()).isZero();
+        assertThat(lib.out()).contains("valid");
+    }
+
+    @Test
     void theOpenStreetMapFootprintsGiveTheCheckedInLayer(@TempDir Path tmp) throws IOException {
         Path osm = RealData.concordia("concordia_buildings_mtm8.geojson");
         CampusFootprints.read(osm).write(tmp.resolve("layer.geojson"));

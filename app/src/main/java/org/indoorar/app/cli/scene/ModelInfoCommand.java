@@ -88,6 +88,22 @@ public final class ModelInfoCommand implements Callable<Integer> {
                     + "N %.3f H %.3f%s), applied by render and the scene graph; the bounds above are without it",
                     Placement.fileFor(file).getFileName(), Math.toDegrees(placement.alpha()), placement.scale(),
                     placement.easting(), placement.northing(), placement.height(), placement.zUp() ? ", z up" : ""));
+            if (g.min() != null && !placement.zUp()) {
+                // the model's box through the placement (a y-up model): the world box of its eight corners
+                double[] lo = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY};
+                double[] hi = {Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
+                for (int c = 0; c < 8; c++) {
+                    Vec3 m = or.siteFrame().yUpToWorld((c & 1) == 0 ? g.min()[0] : g.max()[0],
+                            (c & 2) == 0 ? g.min()[1] : g.max()[1], (c & 4) == 0 ? g.min()[2] : g.max()[2]);
+                    double[] w = placement.toWorld(m.x(), m.z(), -m.y());
+                    for (int i = 0; i < 3; i++) {
+                        lo[i] = Math.min(lo[i], w[i]);
+                        hi[i] = Math.max(hi[i], w[i]);
+                    }
+                }
+                o.println(String.format(Locale.ROOT, "bounds (placed, world, m): E %.3f .. %.3f, N %.3f .. %.3f, "
+                        + "H %.3f .. %.3f", lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]));
+            }
         }
         o.println("named nodes: " + g.namedNodes().size());
         for (String n : g.namedNodes()) {
