@@ -16,10 +16,11 @@ import picocli.CommandLine.Spec;
 
 /** {@code indoorar sample generate --out DIR [--osm FILE]}. */
 @Command(name = "generate", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Generate the sample campus folder: the building layer, the EV building's fifth floor "
-                + "(VRML97, converted to .glb and placed in the world), the marker library configured from points "
-                + "of the model, the camera, the inspection walk's camera path, the database records and "
-                + "campus.properties.",
+        description = {"Generate the sample campus folder.",
+                "",
+                "Writes the building layer, the EV building's fifth floor (VRML97, converted to glTF and placed in "
+                        + "the world), the marker library configured from points of the model, the camera, the "
+                        + "inspection walk's camera path, the database records and campus.properties.",
                 "",
                 "The buildings come from OpenStreetMap footprints of Concordia's campus (--osm, a GeoJSON or "
                         + "GeoPackage layer with the attributes key, name, street, housenumber, campus), or, "
@@ -27,7 +28,8 @@ import picocli.CommandLine.Spec;
                         + "byte for byte, on every run.",
                 "",
                 "Example:",
-                "  indoorar sample generate --out data/sample/campus --osm concordia_buildings_mtm8.geojson"})
+                "  indoorar sample generate --out data/sample/campus \\",
+                "      --osm concordia_buildings_mtm8.geojson"})
 public final class SampleGenerateCommand implements Callable<Integer> {
 
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "The campus folder to write (created).")

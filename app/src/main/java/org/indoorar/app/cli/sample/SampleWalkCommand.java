@@ -20,14 +20,17 @@ import picocli.CommandLine.Spec;
  * camera path over the floor model, with the library's markers) with {@code render-video}.
  */
 @Command(name = "walk", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Render the sample campus's inspection walk (" + SampleCampus.WALK + ", about 70 MB at "
-                + "quality 95, so it is made here rather than kept in git): the camera path " + SampleCampus.WALK_TRUTH
-                + " (its ground truth) over the floor model, with the markers of the library and the corridor's "
-                + "ceiling lights, by jMonkeyEngine ('render-video'). About 8 minutes on two cores with "
-                + "Mesa's software renderer.",
+        description = {"Render the sample campus's inspection walk video.",
+                "",
+                "The video (" + SampleCampus.WALK + ", about 70 MB at quality 95, so it is made here rather than kept "
+                        + "in git) is the camera path " + SampleCampus.WALK_TRUTH + " (its ground truth) over the "
+                        + "floor model, with the markers of the library and five lights along the corridor, rendered "
+                        + "by jMonkeyEngine ('render-video'). About 8 minutes on two cores with Mesa's software "
+                        + "renderer.",
                 "",
                 "Needs OpenGL: on a machine without a display, run it under Xvfb, for example:",
-                "  xvfb-run -a -s \"-screen 0 1280x1024x24\" indoorar sample walk --campus data/sample/campus"})
+                "  xvfb-run -a -s \"-screen 0 1280x1024x24\" \\",
+                "      indoorar sample walk --campus data/sample/campus"})
 public final class SampleWalkCommand implements Callable<Integer> {
 
     @Option(names = "--campus", required = true, paramLabel = "DIR", description = "The campus folder.")
