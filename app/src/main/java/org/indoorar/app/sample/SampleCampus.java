@@ -56,6 +56,7 @@ public final class SampleCampus {
     public static final double FRAME_AZIMUTH_DEG = 56.0;
 
     public static final String FOOTPRINTS = "campus-footprints.geojson";
+    public static final String BUILDINGS_MODEL = "campus-buildings.glb";
     public static final String VRML = "ev-floor5.wrl";
     public static final String MODEL = "ev-floor5.glb";
     public static final String LIBRARY = "markers.xml";
@@ -125,6 +126,16 @@ public final class SampleCampus {
             campus.write(layerFile);
         }
         written.add(FOOTPRINTS);
+
+        progress.accept("buildings: gis extrude -> " + BUILDINGS_MODEL);
+        org.indoorar.gis.model.Site site = org.indoorar.gis.model.SiteLoader.load(List.of(layerFile),
+                org.indoorar.gis.crs.Crs.MTM8, org.indoorar.gis.model.BuildingOptions.DEFAULTS);
+        org.indoorar.gis.extrude.Campus extruded = new org.indoorar.gis.extrude.Campus(org.indoorar.gis.crs.Crs.MTM8,
+                site.buildings().stream().map(org.indoorar.gis.extrude.Extruder::extrude).toList(), site.blocks(),
+                site.points());
+        org.indoorar.gis.extrude.CampusGlb.write(extruded, org.indoorar.gis.extrude.CampusGlb.siteOrigin(extruded),
+                out.resolve(BUILDINGS_MODEL));
+        written.add(BUILDINGS_MODEL);
 
         progress.accept("floor model: " + VRML + ", textures");
         for (Map.Entry<String, byte[]> t : SampleTextures.all().entrySet()) {
@@ -250,10 +261,11 @@ public final class SampleCampus {
                 + "name=Concordia SGW campus, EV building fifth floor (sample)\n"
                 + "crs=" + CRS + "\n"
                 + "gis=" + FOOTPRINTS + "\n"
-                + "models=" + MODEL + "\n"
+                + "# the campus's buildings (extruded from the layer) and the EV fifth floor, both in world coordinates\n"
+                + "models=" + BUILDINGS_MODEL + "," + MODEL + "\n"
                 + "library=" + LIBRARY + "\n"
                 + "camera=" + CAMERA + "\n"
-                + "# the walk video is made on first use by 'indoorar sample walk' (about 30 MB, not kept in git);\n"
+                + "# the walk video is made on first use by 'indoorar sample walk' (about 70 MB, not kept in git);\n"
                 + "# its camera path is its ground truth\n"
                 + "walk=" + WALK + "\n"
                 + "walk.truth=" + WALK_TRUTH + "\n"
@@ -263,7 +275,8 @@ public final class SampleCampus {
     static String notice(CampusFootprints campus) {
         return "IndoorAR sample campus: data notice\n"
                 + "===================================\n\n"
-                + FOOTPRINTS + " contains information from OpenStreetMap,\n"
+                + FOOTPRINTS + " and " + BUILDINGS_MODEL + " (its buildings extruded to 3D) contain information\n"
+                + "from OpenStreetMap,\n"
                 + "(c) OpenStreetMap contributors, which is made available under the\n"
                 + "Open Database License (ODbL) 1.0: https://opendatacommons.org/licenses/odbl/1-0/\n"
                 + "(see https://www.openstreetmap.org/copyright).\n\n"
