@@ -265,7 +265,7 @@ public final class SampleCampus {
                 + "models=" + BUILDINGS_MODEL + "," + MODEL + "\n"
                 + "library=" + LIBRARY + "\n"
                 + "camera=" + CAMERA + "\n"
-                + "# the walk video is made on first use by 'indoorar sample walk' (about 70 MB, not kept in git);\n"
+                + "# the walk video is made on first use by 'indoorar sample walk' (about 60 MB, not kept in git);\n"
                 + "# its camera path is its ground truth\n"
                 + "walk=" + WALK + "\n"
                 + "walk.truth=" + WALK_TRUTH + "\n"

@@ -22,7 +22,7 @@ import picocli.CommandLine.Spec;
 @Command(name = "walk", mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Render the sample campus's inspection walk video.",
                 "",
-                "The video (" + SampleCampus.WALK + ", about 70 MB at quality 95, so it is made here rather than kept "
+                "The video (" + SampleCampus.WALK + ", about 60 MB at quality 95, so it is made here rather than kept "
                         + "in git) is the camera path " + SampleCampus.WALK_TRUTH + " (its ground truth) over the "
                         + "floor model, with the markers of the library and five lights along the corridor, rendered "
                         + "by jMonkeyEngine ('render-video'). About 8 minutes on two cores with Mesa's software "
