@@ -108,18 +108,21 @@ public final class SampleCampus {
      * @param progress   one line per step
      */
     public static Result generate(Path out, Path footprints, Consumer<String> progress) throws IOException {
-        Files.createDirectories(out.resolve(RECORDS));
-        Files.createDirectories(out.resolve("textures"));
-        Files.createDirectories(out.resolve("documents"));
         List<String> written = new ArrayList<>();
         Path layerFile = out.resolve(FOOTPRINTS);
 
         progress.accept("footprints: " + footprints.getFileName());
         CampusFootprints campus = CampusFootprints.read(footprints);
-        CampusFootprints.Building ev = campus.byId("EV");
+        CampusFootprints.Building ev = campus.buildings.stream().filter(b -> b.id().equals("EV")).findFirst()
+                .orElseThrow(() -> new InputException(footprints, 0, 0, "no EV building among its "
+                        + campus.buildings.size() + " downtown buildings: the footprints must hold Concordia's EV "
+                        + "building (key or name 'EV - ...')"));
         FloorPlan plan = FloorPlan.build();
         Placement placement = placement();
         requireInside(footprints, ev, plan, placement);
+        Files.createDirectories(out.resolve(RECORDS));
+        Files.createDirectories(out.resolve("textures"));
+        Files.createDirectories(out.resolve("documents"));
         if (Files.exists(layerFile) && OutputPaths.sameFile(layerFile, footprints)) {
             progress.accept("  " + FOOTPRINTS + " is the input: left as it is");
         } else {
