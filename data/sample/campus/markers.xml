@@ -159,7 +159,7 @@
     <Marker>
         <MarkerId>12</MarkerId>
         <LinkID>EV5-MK-12</LinkID>
-        <Caption>Marker 12 on the ceiling under duct S</Caption>
+        <Caption>Marker 12 on the ceiling under supply duct S1</Caption>
         <PatternSideDimension>200.0</PatternSideDimension>
         <AbsoluteLocationInWorld x="298705.14189892425" y="5039509.649173009" z="66.49899999997984"/>
         <NormalVector x="0.0" y="0.0" z="-1.0"/>
@@ -172,7 +172,7 @@
     <Marker>
         <MarkerId>13</MarkerId>
         <LinkID>EV5-MK-13</LinkID>
-        <Caption>Marker 13 on the ceiling under duct S</Caption>
+        <Caption>Marker 13 on the ceiling under supply duct S2</Caption>
         <PatternSideDimension>200.0</PatternSideDimension>
         <AbsoluteLocationInWorld x="298691.8772977634" y="5039518.596259465" z="66.49899999997984"/>
         <NormalVector x="0.0" y="0.0" z="-1.0"/>

@@ -171,8 +171,9 @@ final class FloorPlan {
         return m;
     }
 
+    /** A length as text, to the millimetre (no binary rounding residue such as 2.3999999999999986). */
     private static String m(double d) {
-        return SampleCampus.num(d);
+        return SampleCampus.num(Math.round(d * 1000) / 1000.0);
     }
 
     private void corridorAndCeiling() {
@@ -442,7 +443,8 @@ final class FloorPlan {
         for (double v : CEILING_MARKER_V) {
             String eid = String.format("EV5-MK-%02d", id);
             double[] p1 = {SUPPLY_U, CEILING_H - PAPER_T, v};
-            markers.add(new MarkerSpot(id, eid, "Marker " + id + " on the ceiling under duct S", p1,
+            markers.add(new MarkerSpot(id, eid, "Marker " + id + " on the ceiling under supply duct "
+                    + (v < 35 ? "S1" : "S2"), p1,
                     new double[] {0, -1, 0}, new double[] {CORRIDOR_U0, CEILING_H, v - 1},
                     new double[] {CORRIDOR_U0, CEILING_H, v + 1}, true));
             add(eid, "marker", "Marker " + id + " (ArUco 4x4), ceiling under supply duct "

@@ -93,9 +93,10 @@ class SampleCampusTest {
                         .isEqualTo(Placement.load(CAMPUS.resolve(SampleCampus.MODEL)))
                         .isEqualTo(SampleCampus.placement());
             } else {
-                assertThat(Files.readAllBytes(tmp.resolve(f))).as(f + " differs from its generator's output: "
-                        + "run 'indoorar sample generate --out data/sample/campus'").isEqualTo(
+                boolean same = java.util.Arrays.equals(Files.readAllBytes(tmp.resolve(f)),
                         Files.readAllBytes(CAMPUS.resolve(f)));
+                assertThat(same).as(f + " differs from its generator's output: "
+                        + "run 'indoorar sample generate --out data/sample/campus'").isTrue();
             }
         }
     }
