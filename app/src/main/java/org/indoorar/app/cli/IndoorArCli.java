@@ -47,6 +47,7 @@ import picocli.CommandLine.ScopeType;
                 org.indoorar.app.cli.db.ElementCommand.class,
                 org.indoorar.app.cli.db.InspectCommand.class,
                 org.indoorar.app.cli.db.RouteCommand.class,
+                org.indoorar.app.cli.sample.SampleCommand.class,
                 CommandLine.HelpCommand.class,
         })
 public final class IndoorArCli implements Runnable {
