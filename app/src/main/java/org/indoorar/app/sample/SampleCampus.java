@@ -218,21 +218,6 @@ public final class SampleCampus {
         return lib;
     }
 
-    /**
-     * The lights of the rendered walk (world points): one every 10 m along the corridor's centre line,
-     * 1 m above the floor. Not where a building has its lights: the renderer lights the marker sheets
-     * only with these point lights, and a sheet on the ceiling faces down, away from lights at the
-     * ceiling.
-     */
-    public static List<Vec3> corridorLights() {
-        Placement p = placement();
-        List<Vec3> out = new ArrayList<>();
-        for (double v = FloorPlan.CORRIDOR_V0 + 5; v < FloorPlan.CORRIDOR_V1; v += 2 * FloorPlan.BAY) {
-            out.add(world(p, new double[] {(FloorPlan.CORRIDOR_U0 + FloorPlan.CORRIDOR_U1) / 2, 1.0, v}));
-        }
-        return out;
-    }
-
     /** A floor-frame point (u, h, v) in the world. */
     static Vec3 world(Placement placement, double[] uhv) {
         double[] w = placement.toWorld(uhv[0], uhv[1], -uhv[2]);

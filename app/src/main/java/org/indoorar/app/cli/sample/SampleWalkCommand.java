@@ -4,11 +4,9 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.app.sample.SampleCampus;
-import org.indoorar.common.geom.Vec3;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -24,7 +22,7 @@ import picocli.CommandLine.Spec;
                 "",
                 "The video (" + SampleCampus.WALK + ", about 60 MB at quality 95, so it is made here rather than kept "
                         + "in git) is the camera path " + SampleCampus.WALK_TRUTH + " (its ground truth) over the "
-                        + "floor model, with the markers of the library and five lights along the corridor, rendered "
+                        + "floor model, with the markers of the library, lit by the scene's lights, rendered "
                         + "by jMonkeyEngine ('render-video'). About 8 minutes on two cores with Mesa's software "
                         + "renderer.",
                 "",
@@ -75,14 +73,15 @@ public final class SampleWalkCommand implements Callable<Integer> {
         return rv.execute(args.toArray(String[]::new));
     }
 
-    /** The render-video arguments of the campus: its path, library, model, camera and ceiling lights. */
+    /**
+     * The render-video arguments of the campus: its path, library, model and camera. The scene graph's
+     * own lights light the model and the marker sheets alike; extra point lights over them overexposed
+     * the walls to white.
+     */
     public static List<String> renderVideoArgs(Path campus, Path path, Path avi) {
         List<String> a = new ArrayList<>(List.of("--path=" + path, "--library=" + campus.resolve(SampleCampus.LIBRARY),
                 "--model=" + campus.resolve(SampleCampus.MODEL), "--camera=" + campus.resolve(SampleCampus.CAMERA),
                 "--out=" + avi));
-        for (Vec3 l : SampleCampus.corridorLights()) {
-            a.add(String.format(Locale.ROOT, "--light=%.3f,%.3f,%.3f", l.x(), l.y(), l.z()));
-        }
         return a;
     }
 }
