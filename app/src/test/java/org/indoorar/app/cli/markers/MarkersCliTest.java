@@ -133,4 +133,35 @@ class MarkersCliTest {
         assertThat(Double.parseDouble(to.group(1))).isBetween(23.0, 28.0);
         assertThat(javax.imageio.ImageIO.read(png.toFile()).getWidth()).isEqualTo(1400);
     }
+
+    @Test
+    void planCoverageWalksARouteOfTheSampleCampusGraph() throws Exception {
+        Path campus = Path.of("..", "data", "sample", "campus");
+        Path png = dir.resolve("route.png");
+        CliRun r = CliRun.of("plan", "coverage", "--campus", campus.toString(), "--route", "EV 5.120,exit",
+                "--library", campus.resolve("markers.xml").toString(), "--camera", campus.resolve("camera.yml").toString(),
+                "--out", png.toString());
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        // the route's own length (the graph's), and the walk that follows it at 1 m/s, 30 poses a second
+        java.util.regex.Matcher m = java.util.regex.Pattern
+                .compile("route EV 5.120 -> (.+?): ([0-9.]+) m over").matcher(r.out());
+        assertThat(m.find()).as(r.out()).isTrue();
+        assertThat(m.group(1)).endsWith("exit stair");
+        double length = Double.parseDouble(m.group(2));
+        assertThat(length).isBetween(1.0, 60.0);
+        java.util.regex.Matcher w = java.util.regex.Pattern.compile("(\\d+) poses, ([0-9.]+) m").matcher(r.out());
+        assertThat(w.find()).isTrue();
+        assertThat(Double.parseDouble(w.group(2))).isCloseTo(length, org.assertj.core.api.Assertions.within(0.1));
+        assertThat(Integer.parseInt(w.group(1))).isBetween((int) (length * 30) - 30, (int) (length * 30) + 31);
+        assertThat(Files.isRegularFile(png)).isTrue();
+
+        CliRun unknown = CliRun.of("plan", "coverage", "--campus", campus.toString(), "--route", "EV 9.999,exit",
+                "--library", campus.resolve("markers.xml").toString(), "--out", dir.resolve("x.png").toString());
+        assertThat(unknown.exitCode()).isEqualTo(2);
+        assertThat(unknown.err()).contains("no destination 'EV 9.999'");
+        CliRun both = CliRun.of("plan", "coverage", "--route", "EV 5.120,exit", "--path", "walk.csv",
+                "--library", campus.resolve("markers.xml").toString(), "--out", dir.resolve("y.png").toString());
+        assertThat(both.exitCode()).isEqualTo(2);
+        assertThat(Files.exists(dir.resolve("x.png"))).isFalse();
+    }
 }
