@@ -332,17 +332,7 @@ public final class MapSheet {
     }
 
     private String safe(String s) {
-        StringBuilder b = new StringBuilder();
-        s.codePoints().forEach(cp -> {
-            String ch = new String(Character.toChars(cp));
-            try {
-                regular.encode(ch);
-                b.append(ch);
-            } catch (IOException | IllegalArgumentException e) {
-                b.append('?');
-            }
-        });
-        return b.toString();
+        return MarkerSheet.safe(s, regular);
     }
 
     private static void rect(PDPageContentStream cs, double x, double y, double w, double h) throws IOException {

@@ -381,8 +381,8 @@ public final class MarkerSheet {
         cs.endText();
     }
 
-    /** The text with every character the standard font cannot show replaced by '?'. */
-    static String safe(String s, PDFont font) {
+    /** The text with every character the standard font cannot show replaced by '?' (the map sheet's too). */
+    public static String safe(String s, PDFont font) {
         StringBuilder b = new StringBuilder(s.length());
         s.codePoints().forEach(cp -> {
             String ch = new String(Character.toChars(cp));
