@@ -4,6 +4,7 @@ import org.indoorar.common.geom.Pose;
 import org.indoorar.common.geom.Quat;
 import org.indoorar.common.geom.Vec3;
 import org.joml.Quaterniond;
+import org.joml.Vector3d;
 
 /**
  * Smooths the user's pose against flicker without lagging behind it: a {@link ConstantVelocityFilter}
@@ -12,7 +13,11 @@ import org.joml.Quaterniond;
  * steadily moving camera is followed without lag while a still one is averaged over many frames; and a
  * One Euro filter on the orientation written for rotations: the smoothed orientation moves toward the
  * raw one along the shortest arc (slerp) by the One Euro factor, its cutoff rising with the low-passed
- * angular speed (rad/s), so there is no wrap of angles and no quaternion double-cover trouble.
+ * angular speed (rad/s), so there is no wrap of angles and no quaternion double-cover trouble. The
+ * output orientation is that state turned ahead by the low-passed angular velocity over the filter's
+ * own lag ((1 - a) / a frames for a smoothing factor a), so a head turning steadily is followed
+ * without lag; the prediction fades in with the angular speed (half at {@link #PREDICT_FROM_RAD_S}),
+ * so a still camera's orientation is the plain One Euro average.
  *
  * <p>It restarts from the raw pose (no lag left over from before) on {@link #reset()}, which the
  * tracker calls when it re-acquires markers after losing them, and when the samples are more than
@@ -54,8 +59,13 @@ public final class PoseSmoother {
         }
     }
 
+    /** Angular speed, rad/s, at which the orientation's prediction has half its weight (about 11 deg/s). */
+    public static final double PREDICT_FROM_RAD_S = 0.2;
+
     private final Settings settings;
     private final ConstantVelocityFilter position;
+    private final Vector3d angularVelocity = new Vector3d();
+    private double predictLagS;
     private Quaterniond smoothedQ;
     private Quaterniond lastRawQ;
     private double angularSpeed;
@@ -123,20 +133,55 @@ public final class PoseSmoother {
             smoothedQ = new Quaterniond(q);
             lastRawQ = new Quaterniond(q);
             angularSpeed = 0;
+            angularVelocity.zero();
+            predictLagS = 0;
             lastRotMs = timeMs;
         } else if (timeMs > lastRotMs) {
             double dt = (timeMs - lastRotMs) / 1000.0;
             lastRotMs = timeMs;
             double rawSpeed = angleBetween(lastRawQ, q) / dt;
-            angularSpeed += OneEuroFilter.alpha(settings.dCutoffHz(), dt) * (rawSpeed - angularSpeed);
+            double ad = OneEuroFilter.alpha(settings.dCutoffHz(), dt);
+            angularSpeed += ad * (rawSpeed - angularSpeed);
+            // the world-frame turn from the last raw orientation to this one, as a rotation vector per second
+            Vector3d turn = rotationVector(new Quaterniond(q).mul(new Quaterniond(lastRawQ).conjugate())).div(dt);
+            angularVelocity.add(turn.sub(angularVelocity).mul(ad));
             double a = OneEuroFilter.alpha(settings.rotMinCutoffHz() + settings.rotBeta() * angularSpeed, dt);
             if (smoothedQ.dot(q) < 0) {
                 q.set(-q.x, -q.y, -q.z, -q.w);
             }
             smoothedQ.slerp(q, a).normalize();
             lastRawQ = new Quaterniond(q);
+            predictLagS = (1 - a) / a * dt;
         }
-        return new Pose(anchor.plus(new Vec3(p[0], p[1], p[2])), Quat.of(smoothedQ));
+        return new Pose(anchor.plus(new Vec3(p[0], p[1], p[2])), Quat.of(predictedOrientation()));
+    }
+
+    /** The smoothed orientation turned ahead over the filter's lag, faded in with the angular speed. */
+    private Quaterniond predictedOrientation() {
+        double w = angularVelocity.lengthSquared();
+        double w0 = PREDICT_FROM_RAD_S * PREDICT_FROM_RAD_S;
+        double gate = w * w / (w * w + w0 * w0); // ~0 for a still camera's noise, ~1 from 0.4 rad/s
+        Vector3d ahead = new Vector3d(angularVelocity).mul(predictLagS * gate);
+        double angle = ahead.length();
+        if (!(angle > 1e-12)) {
+            return new Quaterniond(smoothedQ);
+        }
+        Quaterniond turn = new Quaterniond().fromAxisAngleRad(ahead.x / angle, ahead.y / angle, ahead.z / angle, angle);
+        return turn.mul(smoothedQ).normalize();
+    }
+
+    /** The rotation vector (axis times angle, rad; the shorter way round) of a unit quaternion. */
+    private static Vector3d rotationVector(Quaterniond q) {
+        Quaterniond u = new Quaterniond(q).normalize();
+        if (u.w < 0) {
+            u.set(-u.x, -u.y, -u.z, -u.w);
+        }
+        double sinHalf = Math.sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+        if (sinHalf < 1e-12) {
+            return new Vector3d(2 * u.x, 2 * u.y, 2 * u.z);
+        }
+        double angle = 2 * Math.atan2(sinHalf, u.w);
+        return new Vector3d(u.x, u.y, u.z).mul(angle / sinHalf);
     }
 
     private static double angleBetween(Quaterniond a, Quaterniond b) {
