@@ -104,7 +104,9 @@ class TrackingSessionTest {
      * w.avi --out w.csv --preview p.avi}. The same recording, library and camera files made here give
      * the same bytes through the session. (Written again when the joint pose, the predicted error column
      * err_mm and the predicting smoother came: against the truth the rows moved from 13 mm median error,
-     * the One Euro filter's lag at 1 m/s and 10 frames a second, to 4.4 mm.)
+     * the One Euro filter's lag at 1 m/s and 10 frames a second, to 4.4 mm; and again when the
+     * orientation's lag was predicted away: the positions stayed, the median angle error against the
+     * truth went from 0.80 to 0.58 degrees.)
      */
     @Test
     void aRecordingGivesTheRowsTheCommandWroteBeforeTheSession() throws Exception {

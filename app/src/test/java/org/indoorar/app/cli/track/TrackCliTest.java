@@ -241,7 +241,8 @@ class TrackCliTest {
     /**
      * The rows of {@code corridor-2s-10fps.poses.csv} were written by this command before it ran on
      * the tracking session, from the same synth-video recording: they stay the same byte for byte.
-     * (Written again with the err_mm column and the predicting smoother, 13 mm to 4.4 mm median error.)
+     * (Written again with the err_mm column and the predicting smoother, 13 mm to 4.4 mm median error;
+     * and when the orientation's lag was predicted away, 0.80 to 0.58 degrees median angle error.)
      */
     @Test
     void theRowsAreThoseTheCommandWroteBeforeTheSession() throws Exception {
