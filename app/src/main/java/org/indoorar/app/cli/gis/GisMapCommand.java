@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
+import org.indoorar.app.cli.Sizes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.gis.crs.Crs;
 import org.indoorar.gis.map.MapOrientation;
@@ -72,7 +73,7 @@ public final class GisMapCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        int[] wh = parseSize(size);
+        int[] wh = Sizes.parse("--size", size, "1600x1200");
         if (!out.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png")) {
             throw new UserError("--out " + out + ": the map is written as a .png");
         }
@@ -133,21 +134,5 @@ public final class GisMapCommand implements Callable<Integer> {
                         + " tracked frames");
         o.flush();
         return ExitCodes.OK;
-    }
-
-    static int[] parseSize(String s) {
-        String[] p = s.toLowerCase(Locale.ROOT).split("x");
-        try {
-            if (p.length == 2) {
-                int w = Integer.parseInt(p[0].strip());
-                int h = Integer.parseInt(p[1].strip());
-                if (w > 0 && h > 0 && w <= 16384 && h <= 16384) {
-                    return new int[] {w, h};
-                }
-            }
-        } catch (NumberFormatException e) {
-            // fall through
-        }
-        throw new UserError("--size '" + s + "': expected WIDTHxHEIGHT in pixels, each 1..16384, e.g. 1600x1200");
     }
 }

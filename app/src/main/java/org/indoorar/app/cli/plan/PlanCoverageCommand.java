@@ -12,6 +12,7 @@ import java.util.Map;
 import java.util.concurrent.Callable;
 import javax.imageio.ImageIO;
 import org.indoorar.app.cli.ExitCodes;
+import org.indoorar.app.cli.Sizes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.app.cli.db.DbImportCommand;
 import org.indoorar.app.cli.db.DbOptions;
@@ -118,15 +119,9 @@ public final class PlanCoverageCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        String[] wh = size.toLowerCase(Locale.ROOT).split("x");
-        int w;
-        int h;
-        try {
-            w = Integer.parseInt(wh[0]);
-            h = Integer.parseInt(wh[1]);
-        } catch (RuntimeException e) {
-            throw new UserError("--size " + size + ": expected WxH, e.g. 1400x1000");
-        }
+        int[] wh = Sizes.parse("--size", size, "1400x1000");
+        int w = wh[0];
+        int h = wh[1];
         if (w < 320 || h < 240 || w > 8000 || h > 8000) {
             throw new UserError("--size " + size + ": from 320x240 to 8000x8000");
         }

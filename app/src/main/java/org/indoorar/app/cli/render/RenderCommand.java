@@ -12,6 +12,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.OpenGlCommand;
+import org.indoorar.app.cli.Sizes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.common.geom.Vec3;
 import org.indoorar.common.io.OutputPaths;
@@ -88,7 +89,7 @@ public final class RenderCommand implements Callable<Integer>, OpenGlCommand {
                 List.of(named("OUT.png", out)));
         SnapshotRequest req;
         try {
-            int[] wh = size(size);
+            int[] wh = Sizes.parse("--size", size, "800x600");
             DisplayMode m = switch (mode.toLowerCase(Locale.ROOT)) {
                 case "solid" -> DisplayMode.SOLID;
                 case "wireframe" -> DisplayMode.WIREFRAME;
@@ -135,18 +136,6 @@ public final class RenderCommand implements Callable<Integer>, OpenGlCommand {
         }
         return "DISPLAY=" + display + " gave no OpenGL context: is its X server running? Without one, run it "
                 + "under Xvfb, e.g. xvfb-run -a indoorar render ...";
-    }
-
-    static int[] size(String text) {
-        String[] p = text.toLowerCase(Locale.ROOT).split("x");
-        try {
-            if (p.length == 2) {
-                return new int[] {Integer.parseInt(p[0].trim()), Integer.parseInt(p[1].trim())};
-            }
-        } catch (NumberFormatException e) {
-            // fall through
-        }
-        throw new IllegalArgumentException("--size: expected WIDTHxHEIGHT such as 800x600, got '" + text + "'");
     }
 
     static Vec3 point(String option, String text) {

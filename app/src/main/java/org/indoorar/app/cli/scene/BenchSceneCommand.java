@@ -11,6 +11,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.OpenGlCommand;
+import org.indoorar.app.cli.Sizes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.scene.bench.SceneBench;
 import org.indoorar.scene.bench.SceneBenchResult;
@@ -68,15 +69,9 @@ public final class BenchSceneCommand implements Callable<Integer>, OpenGlCommand
 
     @Override
     public Integer call() throws IOException, InterruptedException {
-        String[] wh = size.toLowerCase(Locale.ROOT).split("x");
-        int w;
-        int h;
-        try {
-            w = Integer.parseInt(wh[0]);
-            h = Integer.parseInt(wh[1]);
-        } catch (RuntimeException e) {
-            throw new UserError("--size must be WIDTHxHEIGHT, e.g. 1280x720, not " + size);
-        }
+        int[] wh = Sizes.parse("--size", size, "1280x720");
+        int w = wh[0];
+        int h = wh[1];
         if (triangles < 1 || picks < 0 || frames < 0 || w < 16 || h < 16) {
             throw new UserError("--triangles must be positive, --picks and --frames not negative, --size at least 16x16");
         }

@@ -11,6 +11,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.Progress;
+import org.indoorar.app.cli.Sizes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.app.cli.video.VideoCli;
 import org.indoorar.common.error.InputException;
@@ -237,12 +238,8 @@ public final class TrackCommand implements Callable<Integer> {
         }
         CameraSource.Settings cs = CameraSource.Settings.of(input.cameraIndex);
         if (size != null) {
-            String[] p = size.toLowerCase(Locale.ROOT).split("x");
-            try {
-                cs = cs.withResolution(Integer.parseInt(p[0].trim()), Integer.parseInt(p[1].trim()));
-            } catch (RuntimeException e) {
-                throw new UserError("--size: \"" + size + "\" is not WIDTHxHEIGHT, e.g. 1280x720");
-            }
+            int[] wh = Sizes.parse("--size", size, "1280x720");
+            cs = cs.withResolution(wh[0], wh[1]);
         }
         return new SessionSource.Camera(cs);
     }

@@ -13,6 +13,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
+import org.indoorar.app.cli.Sizes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.common.io.OutputPaths;
 import org.indoorar.tracking.camera.CameraIntrinsics;
@@ -163,7 +164,7 @@ public final class CalibrateCommand implements Callable<Integer> {
         }
         CameraSource.Settings s = CameraSource.Settings.of(input.cameraIndex);
         if (size != null) {
-            int[] wh = VideoCli.size("--size", size);
+            int[] wh = Sizes.parse("--size", size, "1280x720");
             s = s.withResolution(wh[0], wh[1]);
         }
         if (fps > 0) {

@@ -9,6 +9,7 @@ import java.util.Arrays;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.indoorar.app.cli.ExitCodes;
+import org.indoorar.app.cli.Sizes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.config.library.MarkerLibrary;
 import org.indoorar.config.library.MarkerLibraryException;
@@ -158,7 +159,7 @@ public final class SynthVideoCommand implements Callable<Integer> {
                         named("--trajectory", custom == null ? null : custom.trajectory), named("--camera", camera)),
                 Arrays.asList(named("--out", out), named(truth != null ? "--truth" : "truth (beside --out)", truthFile),
                         named("--library-out", libraryOut), named("--camera-out", cameraOut)));
-        int[] wh = VideoCli.size("--size", size);
+        int[] wh = Sizes.parse("--size", size, "640x480");
         CameraIntrinsics k;
         if (camera != null) {
             CameraIntrinsics read = VideoCli.intrinsics(camera, null);
