@@ -3,8 +3,7 @@ package org.indoorar.tracking.synth;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.function.IntConsumer;
-import org.indoorar.common.pose.PoseCsvWriter;
-import org.indoorar.tracking.video.MjpegAviWriter;
+import org.indoorar.tracking.video.TruthRecordingWriter;
 
 /**
  * Writes a synthetic recording to files: the frames as an MJPEG AVI and the exact camera poses as
@@ -26,32 +25,15 @@ public final class SynthVideoFiles {
     public static int write(SyntheticVideo video, Path avi, Path truthCsv, int quality, IntConsumer progress)
             throws IOException {
         int n = video.frameCount();
-        MjpegAviWriter out = new MjpegAviWriter(avi, video.width(), video.height(), video.fps(), quality);
-        PoseCsvWriter csv;
-        try {
-            csv = new PoseCsvWriter(truthCsv);
-        } catch (IOException | RuntimeException e) {
-            out.abort();
-            throw e;
-        }
-        boolean ok = false;
-        try {
+        try (TruthRecordingWriter out = new TruthRecordingWriter(avi, truthCsv, video.width(), video.height(),
+                video.fps(), quality)) {
             for (int i = 0; i < n; i++) {
                 SyntheticFrame f = video.render(i);
-                out.write(f.frame().image());
-                csv.write(f.truth());
+                out.write(f.frame().image(), f.truth());
                 f.frame().release();
                 progress.accept(i + 1);
             }
-            ok = true;
-        } finally {
-            if (ok) {
-                out.close();
-                csv.close();
-            } else {
-                out.abort();
-                csv.abort();
-            }
+            out.commit();
         }
         return n;
     }

@@ -7,14 +7,14 @@ import java.util.List;
 import java.util.function.BiConsumer;
 import org.indoorar.common.geom.Pose;
 import org.indoorar.common.geom.Vec3;
-import org.indoorar.common.pose.PoseCsvWriter;
+
 import org.indoorar.common.pose.TrackedPose;
 import org.indoorar.config.library.MarkerEntry;
 import org.indoorar.config.library.MarkerLibrary;
 import org.indoorar.scene.video.PinholeCamera;
 import org.indoorar.scene.video.PosePath;
 import org.indoorar.scene.video.VideoRenderer;
-import org.indoorar.tracking.video.MjpegAviWriter;
+import org.indoorar.tracking.video.TruthRecordingWriter;
 import org.opencv.core.CvType;
 import org.opencv.core.Mat;
 
@@ -85,21 +85,13 @@ public final class JmeRecording {
                             MarkerLibrary library, Path avi, Path truth, int quality,
                             BiConsumer<Integer, byte[]> progress) throws IOException {
         PinholeCamera ideal = renderer.camera();
-        MjpegAviWriter out = new MjpegAviWriter(avi, output.width(), output.height(), path.fps(), quality);
-        PoseCsvWriter csv;
-        try {
-            csv = new PoseCsvWriter(truth);
-        } catch (IOException | RuntimeException e) {
-            out.abort();
-            throw e;
-        }
-        boolean ok = false;
         Mat drawn = new Mat(ideal.height(), ideal.width(), CvType.CV_8UC3);
         Mat frame = lens == null ? drawn : new Mat(output.height(), output.width(), CvType.CV_8UC3);
         byte[] written = lens == null ? null : new byte[output.width() * output.height() * 3];
         long[] renderNanos = RENDER_NANOS.get();
         renderNanos[0] = 0;
-        try {
+        try (TruthRecordingWriter out = new TruthRecordingWriter(avi, truth, output.width(), output.height(), path.fps(),
+                quality)) {
             for (int i = 0; i < path.size(); i++) {
                 Pose p = asWritten(path.poses().get(i));
                 long t0 = System.nanoTime();
@@ -111,22 +103,14 @@ public final class JmeRecording {
                     frame.get(0, 0, written);
                     bgr = written;
                 }
-                out.write(frame);
-                csv.write(new TrackedPose(i, path.timeMs(i), true, p, inView(library, output, lens, p)));
+                out.write(frame, new TrackedPose(i, path.timeMs(i), true, p, inView(library, output, lens, p)));
                 progress.accept(i + 1, bgr);
             }
-            ok = true;
+            out.commit();
         } finally {
             drawn.release();
             if (frame != drawn) {
                 frame.release();
-            }
-            if (ok) {
-                out.close();
-                csv.close();
-            } else {
-                out.abort();
-                csv.abort();
             }
         }
         return path.size();
