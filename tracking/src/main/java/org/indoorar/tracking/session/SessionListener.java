@@ -1,6 +1,7 @@
 package org.indoorar.tracking.session;
 
 import org.indoorar.tracking.engine.FrameResult;
+import org.indoorar.tracking.video.Frame;
 
 /**
  * What a {@link TrackingSession} tells as it runs, in this order: {@link #onStart} once, then per
@@ -25,6 +26,15 @@ public interface SessionListener {
      * the pose to show, the markers detected and the stage times.
      */
     default void onFrame(FrameResult result) {
+    }
+
+    /**
+     * The image of the frame just tracked, right after {@link #onFrame}, for a display that draws
+     * the video behind the scene (AR mode). The frame's {@code Mat} is valid only during this call
+     * and is released after it: copy out what you keep (the pixels are 8-bit BGR), never hold on to
+     * the {@code Frame} or its {@code Mat}. Not called for frames after the session's frame limit.
+     */
+    default void onImage(Frame frame, FrameResult result) {
     }
 
     /** How far the run is: after the first frame, at most every {@link SessionOptions#progressInterval()}, and after the last. */

@@ -331,6 +331,7 @@ public final class TrackingSession implements AutoCloseable {
                 sumMs += r.times().totalMs();
                 try {
                     listener.onFrame(r);
+                    listener.onImage(frame, r);
                 } catch (RuntimeException ex) {
                     listenerFailure = ex;
                     throw ex;

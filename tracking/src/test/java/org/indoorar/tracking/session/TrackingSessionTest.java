@@ -171,6 +171,33 @@ class TrackingSessionTest {
     }
 
     @Test
+    void eachFrameImageFollowsItsResultAndIsTheSourceFrame() throws Exception {
+        List<String> log = new ArrayList<>();
+        List<FrameResult> results = new ArrayList<>();
+        SessionEnd end = new TrackingSession(stillSession(stillQvga(5)).progressInterval(Duration.ofDays(1)).build(),
+                new SessionListener() {
+                    @Override
+                    public void onFrame(FrameResult r) {
+                        log.add("frame");
+                        results.add(r);
+                    }
+
+                    @Override
+                    public void onImage(org.indoorar.tracking.video.Frame f, FrameResult r) {
+                        // the image of the result just given, 8-bit BGR at the source's size, alive during the call
+                        assertThat(r).isSameAs(results.get(results.size() - 1));
+                        assertThat(f.image().cols()).isEqualTo(320);
+                        assertThat(f.image().rows()).isEqualTo(240);
+                        assertThat(f.image().channels()).isEqualTo(3);
+                        log.add("image " + f.index());
+                    }
+                }).run();
+        assertThat(end.outcome()).isEqualTo(SessionEnd.Outcome.FINISHED);
+        assertThat(log).containsExactly("frame", "image 0", "frame", "image 1", "frame", "image 2", "frame",
+                "image 3", "frame", "image 4");
+    }
+
+    @Test
     void startRunsOnTheTrackerThreadAndStopFromAnotherThreadKeepsWhatWasTracked() throws Exception {
         Path csv = dir.resolve("live.csv");
         CountDownLatch five = new CountDownLatch(5);
