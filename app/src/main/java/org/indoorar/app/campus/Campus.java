@@ -18,8 +18,8 @@ import org.indoorar.data.Records;
  * camera intrinsics, its recorded walk with its truth, and its database seed. Paths in the file are
  * relative to the folder.
  *
- * <p>Required: {@code name}, {@code models} (comma-separated, at least one), {@code library}.
- * Optional: {@code crs}, {@code gis}, {@code camera}, {@code walk}, {@code walk.truth},
+ * <p>Required: {@code name}, and for a campus to show ({@link #open}) {@code models}
+ * (comma-separated, at least one) and {@code library}. Optional: {@code crs}, {@code gis}, {@code camera}, {@code walk}, {@code walk.truth},
  * {@code records} (default {@code records} when that folder exists). A required file that is missing
  * is bad input naming the line of its key; an optional one that is missing is reported as absent
  * by its accessor ({@link #walkIfPresent()}, say), since the walk is made on first use.
@@ -35,29 +35,49 @@ public record Campus(Path folder, String name, String crs, Path gis, List<Path> 
     }
 
     /**
-     * Reads {@code DIR/campus.properties}.
+     * Reads {@code DIR/campus.properties} of a campus to show: its name, models and library are
+     * required.
      *
-     * @throws InputException naming the file and line when the folder is no campus or a required file is missing
+     * @throws InputException naming the file and line when the folder is no campus or a file it names is missing
      */
     public static Campus open(Path folder) throws InputException {
+        return parse(folder, true);
+    }
+
+    /**
+     * Reads {@code DIR/campus.properties} for its records, layer or name alone (the database import,
+     * the map sheet): only the name is required; a file that is named must still exist.
+     *
+     * @throws InputException naming the file and line when the folder is no campus or a file it names is missing
+     */
+    public static Campus read(Path folder) throws InputException {
+        return parse(folder, false);
+    }
+
+    private static Campus parse(Path folder, boolean toShow) {
         Path file = folder.resolve(FILE);
         if (!Files.isRegularFile(file)) {
             throw new InputException(folder, "not a campus folder: it has no " + FILE);
         }
-        Map<String, Entry> props = read(file);
+        Map<String, Entry> props = properties(file);
         String name = required(props, file, "name").value();
-        Entry modelsEntry = required(props, file, "models");
         List<Path> models = new ArrayList<>();
-        for (String m : modelsEntry.value().split(",")) {
-            if (!m.isBlank()) {
-                models.add(existing(folder, file, modelsEntry.line(), "models", m.strip()));
+        Entry modelsEntry = toShow ? required(props, file, "models") : props.get("models");
+        if (modelsEntry != null) {
+            for (String m : modelsEntry.value().split(",")) {
+                if (!m.isBlank()) {
+                    models.add(existing(folder, file, modelsEntry.line(), "models", m.strip()));
+                }
+            }
+            if (toShow && models.isEmpty()) {
+                throw new InputException(file, modelsEntry.line(), 0,
+                        "models: no model named (a comma-separated list of .glb files)");
             }
         }
-        if (models.isEmpty()) {
-            throw new InputException(file, modelsEntry.line(), 0, "models: no model named (a comma-separated list of .glb files)");
+        if (toShow) {
+            required(props, file, "library");
         }
-        Entry lib = required(props, file, "library");
-        Path library = existing(folder, file, lib.line(), "library", lib.value());
+        Path library = optionalExisting(folder, file, props, "library");
         Path gis = optionalExisting(folder, file, props, "gis");
         Path camera = optionalExisting(folder, file, props, "camera");
         Path walk = optionalPath(folder, props, "walk");
@@ -132,7 +152,7 @@ public record Campus(Path folder, String name, String crs, Path gis, List<Path> 
     }
 
     /** key=value lines; # and ! comments; no continuation lines (none of the keys needs one). */
-    private static Map<String, Entry> read(Path file) {
+    private static Map<String, Entry> properties(Path file) {
         List<String> lines;
         try {
             lines = Files.readAllLines(file, StandardCharsets.UTF_8);

@@ -1,14 +1,13 @@
 package org.indoorar.app.cli.db;
 
 import java.io.IOException;
-import java.io.InputStream;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
-import java.util.Properties;
 import java.util.concurrent.Callable;
+import org.indoorar.app.campus.Campus;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.data.FacilityDatabase;
@@ -64,7 +63,7 @@ public final class DbImportCommand implements Callable<Integer> {
         Records.Site site = null;
         if (source.campus != null) {
             folder = recordsFolder(source.campus);
-            site = site(source.campus);
+            site = Campus.read(source.campus).site();
             files = null;
         } else {
             files = source.files;
@@ -92,41 +91,14 @@ public final class DbImportCommand implements Callable<Integer> {
         return ExitCodes.OK;
     }
 
-    /** A campus folder's campus.properties (empty when it has none). */
-    static Properties properties(Path campus) {
+    /** The records folder of a campus folder: campus.properties' {@code records}, else DIR/records. */
+    public static Path recordsFolder(Path campus) {
         if (!Files.isDirectory(campus)) {
             throw new UserError(campus + ": not a folder");
         }
-        Path props = campus.resolve("campus.properties");
-        Properties p = new Properties();
-        if (Files.isRegularFile(props)) {
-            try (InputStream in = Files.newInputStream(props)) {
-                p.load(new java.io.InputStreamReader(in, java.nio.charset.StandardCharsets.UTF_8));
-            } catch (IOException | IllegalArgumentException e) {
-                throw new UserError(props + ": cannot read: " + e.getMessage(), e);
-            }
-        }
-        return p;
-    }
-
-    /** The site of a campus folder: its folder name as id, campus.properties' name and crs; null without a name. */
-    static Records.Site site(Path campus) {
-        Properties p = properties(campus);
-        String name = p.getProperty("name");
-        if (name == null || name.isBlank()) {
-            return null;
-        }
-        Path fileName = campus.toAbsolutePath().normalize().getFileName();
-        return new Records.Site(fileName == null ? "site" : fileName.toString(), name.strip(),
-                p.getProperty("crs") == null ? null : p.getProperty("crs").strip());
-    }
-
-    /** The records folder of a campus folder: campus.properties' {@code records}, else DIR/records. */
-    public static Path recordsFolder(Path campus) {
-        String records = properties(campus).getProperty("records", "records").strip();
-        Path dir = campus.resolve(records);
-        if (!Files.isDirectory(dir)) {
-            throw new UserError(dir + ": no records folder in the campus folder");
+        Path dir = Campus.read(campus).recordsIfPresent().orElse(null);
+        if (dir == null) {
+            throw new UserError(campus + ": the campus has no records folder (campus.properties' records, else records/)");
         }
         return dir;
     }

@@ -2,14 +2,11 @@ package org.indoorar.app.cli.markers;
 
 import java.io.IOException;
 import java.io.PrintWriter;
-import java.io.Reader;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
-import java.util.Properties;
 import java.util.concurrent.Callable;
+import org.indoorar.app.campus.Campus;
 import org.indoorar.app.cli.ExitCodes;
 import org.indoorar.app.cli.UserError;
 import org.indoorar.app.cli.Vec3Converter;
@@ -119,21 +116,11 @@ public final class MarkersMapSheetCommand implements Callable<Integer> {
         String crsName = "EPSG:32188";
         Path layerFile;
         if (source.campus != null) {
-            Path props = source.campus.resolve("campus.properties");
-            if (!Files.isRegularFile(props)) {
-                throw new UserError(source.campus + ": not a campus folder (no campus.properties)");
-            }
-            Properties pr = new Properties();
-            try (Reader r = Files.newBufferedReader(props, StandardCharsets.UTF_8)) {
-                pr.load(r);
-            }
-            String gis = pr.getProperty("gis");
-            if (gis == null || gis.isBlank()) {
-                throw new UserError(props + ": no 'gis' key (the footprint layer)");
-            }
-            layerFile = source.campus.resolve(gis.strip());
-            title = pr.getProperty("name", source.campus.getFileName().toString());
-            crsName = pr.getProperty("crs", crsName).strip();
+            Campus c = Campus.read(source.campus);
+            layerFile = c.gisIfPresent().orElseThrow(() -> new UserError(
+                    source.campus.resolve(Campus.FILE) + ": no 'gis' key (the footprint layer)"));
+            title = c.name();
+            crsName = c.crs() != null ? c.crs() : crsName;
         } else {
             layerFile = source.gis;
             title = layerFile.getFileName().toString();
