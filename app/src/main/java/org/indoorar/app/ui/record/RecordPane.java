@@ -102,6 +102,7 @@ public final class RecordPane extends JPanel {
 
     private final JLabel title = new JLabel(" ");
     private final JLabel subtitle = Widgets.small(" ");
+    private final JLabel picked = Widgets.small(" ");
     private final JPanel banner = new JPanel(new BorderLayout(8, 0));
     private final JTextArea bannerText = Widgets.text("");
     private final CardLayout cards = new CardLayout();
@@ -146,6 +147,8 @@ public final class RecordPane extends JPanel {
         point = pickedWorldPointOrNull != null && pickedWorldPointOrNull.isFinite() ? pickedWorldPointOrNull : null;
         details = null;
         hideBanner();
+        picked.setText(point == null ? " " : "Picked at " + RecordDialogs.point(point));
+        picked.setVisible(point != null);
         if (elementId == null) {
             title.setText("No element picked");
             subtitle.setText(" ");
@@ -307,6 +310,8 @@ public final class RecordPane extends JPanel {
         head.add(title);
         head.add(Box.createVerticalStrut(2));
         head.add(subtitle);
+        picked.setName("record.picked");
+        head.add(picked);
 
         banner.setName("record.banner");
         bannerText.setName("record.error");
@@ -449,7 +454,7 @@ public final class RecordPane extends JPanel {
         if (d.room() != null) {
             roomSection(d.room());
         }
-        attributesSection(e);
+        attributesSection(e, d.room());
         documentsSection(d.documents());
         instructionsSection(e.id(), d.instructions());
         inspectionsSection(d.inspections());
@@ -479,8 +484,12 @@ public final class RecordPane extends JPanel {
         record.add(g.panel);
     }
 
-    private void attributesSection(Records.Element e) {
+    private void attributesSection(Records.Element e, Room room) {
         Map<String, String> a = new java.util.LinkedHashMap<>(e.attributes());
+        if (room != null) { // what the room's own rows show already
+            a.remove("number", room.number());
+            a.remove("use", room.name());
+        }
         if (a.isEmpty()) {
             return;
         }
@@ -496,8 +505,8 @@ public final class RecordPane extends JPanel {
     static String attributeLabel(String key) {
         String unit = null;
         String k = key;
-        for (String[] u : new String[][] {{"_m2", "m\u00b2"}, {"_m3", "m\u00b3"}, {"_mm", "mm"}, {"_m", "m"},
-                {"_pa", "Pa"}, {"_kw", "kW"}, {"_ls", "l/s"}}) {
+        for (String[] u : new String[][] {{"_l_s", "l/s"}, {"_m3_h", "m\u00b3/h"}, {"_m2", "m\u00b2"}, {"_m3", "m\u00b3"},
+                {"_mm", "mm"}, {"_kg", "kg"}, {"_m", "m"}, {"_pa", "Pa"}, {"_kw", "kW"}}) {
             if (k.toLowerCase(Locale.ROOT).endsWith(u[0]) && k.length() > u[0].length()) {
                 unit = u[1];
                 k = k.substring(0, k.length() - u[0].length());

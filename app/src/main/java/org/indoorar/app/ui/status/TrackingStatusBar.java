@@ -41,13 +41,14 @@ public final class TrackingStatusBar extends JPanel {
     static final Color NONE = new Color(0xB8, 0xBD, 0xC4);
 
     private final FixedLabel mode = new FixedLabel("mode", "AR");
-    private final FixedLabel state = new FixedLabel("state", "Searching");
+    private final FixedLabel state = new FixedLabel("state", "No tracking");
     private final FixedLabel markers = new FixedLabel("markers", "88 markers");
     private final FixedLabel error = new FixedLabel("error", "\u00b1 8888 mm");
     private final FixedLabel fps = new FixedLabel("fps", "888.8 fps");
-    private final FixedLabel latency = new FixedLabel("latency", "8888 ms");
+    private final FixedLabel latency = new FixedLabel("latency", "latency 8888 ms");
     private final FixedLabel held = new FixedLabel("held", "holding last pose");
     private final DotIcon dot = new DotIcon(NONE);
+    private final java.util.List<Component> trackingOnly = new java.util.ArrayList<>();
     private TrackingStatus shown;
 
     public TrackingStatusBar() {
@@ -69,15 +70,14 @@ public final class TrackingStatusBar extends JPanel {
         add(gap());
         add(state);
         add(gap());
-        add(markers);
-        add(gap());
-        add(error);
-        add(gap());
         add(fps);
-        add(gap());
-        add(latency);
-        add(gap());
-        add(held);
+        for (Component c : new Component[] {markers, error, latency, held}) {
+            Component g = gap();
+            add(g);
+            add(c);
+            trackingOnly.add(g);
+            trackingOnly.add(c);
+        }
         update(TrackingStatus.vr(Double.NaN));
     }
 
@@ -109,6 +109,9 @@ public final class TrackingStatusBar extends JPanel {
         fps.setText(Double.isFinite(s.fps()) && s.fps() >= 0 ? String.format(Locale.ROOT, "%.1f fps", s.fps())
                 : UNKNOWN + " fps");
         latency.setText(tracks ? latency(s.latencyMs()) : "");
+        for (Component c : trackingOnly) {
+            c.setVisible(tracks); // VR: no tracking fields (the width changes with the mode only)
+        }
         held.setText(tracks && s.showsHeldPose() ? "holding last pose" : "");
         held.setForeground(s.state() == TrackingState.LOST ? LOST : HOLDING.darker());
     }
@@ -160,7 +163,8 @@ public final class TrackingStatusBar extends JPanel {
     }
 
     static String latency(double ms) {
-        return Double.isFinite(ms) && ms >= 0 ? String.format(Locale.ROOT, "%d ms", Math.round(ms)) : UNKNOWN + " ms";
+        return Double.isFinite(ms) && ms >= 0 ? String.format(Locale.ROOT, "latency %d ms", Math.round(ms))
+                : "latency " + UNKNOWN + " ms";
     }
 
     /** A label as wide as its widest text (its prototype), whatever it shows. */

@@ -87,8 +87,9 @@ class RecordPaneTest {
         assertThat(EventThread.call(() -> named(pane, "record.room.occupant", JTextArea.class).orElseThrow().getText()))
                 .isEqualTo("Prof. Marie Gagnon");
         assertThat(text).contains("EV 5.101 Office", "Room", "EV5-101", "Mon 10:00-12:00; Thu 14:00-15:30", "available");
-        // elements.csv: area_m2=28.7
-        assertThat(text).contains("Area (m\u00b2)", "28.7");
+        // elements.csv: area_m2=28.7; number and use are not repeated under the room's own rows
+        assertThat(text).contains("Area (m\u00b2)", "28.7").doesNotContain("Use\n");
+        assertThat(text.split("EV 5\\.101\n", -1)).hasSize(2);
         assertThat(EventThread.call(() -> named(pane, "record.addNote", JButton.class).orElseThrow().isEnabled())).isTrue();
         // no picked point: no defect can be placed
         assertThat(EventThread.call(() -> named(pane, "record.markDefect", JButton.class).orElseThrow().isEnabled()))
@@ -108,7 +109,8 @@ class RecordPaneTest {
         String text = EventThread.call(() -> allText(pane));
         assertThat(text).contains("Task instructions", "0 of 4 done",
                 "1. Lift the ceiling tile under the duct next to the nearest diffuser",
-                "Supply air duct S1: data sheet", "documents/EV5-DUCT-S1.md");
+                "Supply air duct S1: data sheet", "documents/EV5-DUCT-S1.md",
+                "Picked at E 298717.000  N 5039502.000  H 66.400");
         // ticking a step counts it, and the tick survives picking another element and coming back
         EventThread.call(() -> {
             named(pane, "record.step.2", JCheckBox.class).orElseThrow().doClick(0);
@@ -329,6 +331,8 @@ class RecordPaneTest {
         assertThat(RecordPane.attributeLabel("fire_rating")).isEqualTo("Fire rating");
         assertThat(RecordPane.attributeLabel("width_m")).isEqualTo("Width (m)");
         assertThat(RecordPane.attributeLabel("use")).isEqualTo("Use");
+        assertThat(RecordPane.attributeLabel("airflow_l_s")).isEqualTo("Airflow (l/s)");
+        assertThat(RecordPane.attributeLabel("m")).isEqualTo("M");
     }
 
     @Test
