@@ -108,7 +108,7 @@ public final class RecordPane extends JPanel {
     private final CardLayout cards = new CardLayout();
     private final JPanel body = new JPanel(cards);
     private String card = CARD_MESSAGE;
-    private final JLabel messageText = new JLabel();
+    private final javax.swing.JTextPane messageText = new javax.swing.JTextPane();
     private final JProgressBar loading = new JProgressBar();
     private final JButton retry = new JButton("Retry");
     private final Widgets.Column record = new Widgets.Column();
@@ -148,7 +148,7 @@ public final class RecordPane extends JPanel {
         details = null;
         hideBanner();
         picked.setText(point == null ? " " : "Picked at " + RecordDialogs.point(point));
-        picked.setVisible(point != null);
+        picked.setVisible(point != null && elementId != null);
         if (elementId == null) {
             title.setText("No element picked");
             subtitle.setText(" ");
@@ -333,7 +333,10 @@ public final class RecordPane extends JPanel {
         JPanel msg = new JPanel(new GridBagLayout());
         msg.setOpaque(false);
         messageText.setName("record.message");
-        messageText.setHorizontalAlignment(SwingConstants.CENTER);
+        messageText.setEditable(false);
+        messageText.setOpaque(false);
+        messageText.setBorder(BorderFactory.createEmptyBorder());
+        messageText.setFont(UIManager.getFont("Label.font"));
         messageText.setForeground(Widgets.secondary());
         loading.setName("record.loading");
         loading.setIndeterminate(true);
@@ -343,7 +346,10 @@ public final class RecordPane extends JPanel {
         GridBagConstraints c = new GridBagConstraints();
         c.gridx = 0;
         c.insets = new Insets(4, 8, 4, 8);
-        msg.add(messageText, c);
+        GridBagConstraints wide = (GridBagConstraints) c.clone();
+        wide.fill = GridBagConstraints.HORIZONTAL;
+        wide.weightx = 1;
+        msg.add(messageText, wide);
         msg.add(loading, c);
         msg.add(retry, c);
         body.add(msg, CARD_MESSAGE);
@@ -383,8 +389,14 @@ public final class RecordPane extends JPanel {
     }
 
     private void message(String text, boolean isLoading, boolean canRetry) {
-        messageText.setText("<html><div style='text-align:center'>" + escape(text) + "</div></html>");
         messageText.putClientProperty("plainText", text);
+        messageText.setText(text);
+        javax.swing.text.StyledDocument doc = messageText.getStyledDocument();
+        javax.swing.text.SimpleAttributeSet centre = new javax.swing.text.SimpleAttributeSet();
+        javax.swing.text.StyleConstants.setAlignment(centre, javax.swing.text.StyleConstants.ALIGN_CENTER);
+        doc.setParagraphAttributes(0, doc.getLength(), centre, false);
+        // wrapped text knows its height once it has its width: lay out again after this pass
+        EventThread.run(body::revalidate);
         loading.setVisible(isLoading);
         retry.setVisible(canRetry);
         cards.show(body, CARD_MESSAGE);

@@ -97,7 +97,9 @@ class RecordFormsGuiTest {
         form.button("note.save").requireDisabled(); // no note yet
         form.textBox("note.inspector").deleteText().enterText("J. Roy");
         form.textBox("note.text").enterText("Thermostat reads 2 degrees high; recalibration requested.");
-        form.button("note.save").requireEnabled().click();
+        form.button("note.save").requireEnabled();
+        screenshot(form, "record-note-form.png");
+        form.button("note.save").click();
         PaneTesting.await(pane, "the note in the pane",
                 () -> pane.details().map(d -> !d.inspections().isEmpty()).orElse(false));
         assertThat(EventThread.call(() -> PaneTesting.allText(pane)))
@@ -111,6 +113,21 @@ class RecordFormsGuiTest {
         assertThat(messages).anyMatch(m -> m.startsWith("Note saved on EV 5.101 Office (EV5-101) by J. Roy"));
         // the name typed is the one the next form offers
         assertThat(EventThread.call(() -> pane.inspectorName())).isEqualTo("J. Roy");
+    }
+
+    private static void screenshot(DialogFixture form, String file) throws Exception {
+        java.awt.image.BufferedImage img = GuiActionRunner.execute(() -> {
+            java.awt.Container c = ((javax.swing.JDialog) form.target()).getContentPane();
+            java.awt.image.BufferedImage b = new java.awt.image.BufferedImage(c.getWidth(), c.getHeight(),
+                    java.awt.image.BufferedImage.TYPE_INT_RGB);
+            java.awt.Graphics2D g = b.createGraphics();
+            c.printAll(g);
+            g.dispose();
+            return b;
+        });
+        Path out = Path.of("target/screenshots").resolve(file);
+        java.nio.file.Files.createDirectories(out.getParent());
+        javax.imageio.ImageIO.write(img, "png", out.toFile());
     }
 
     @Test
@@ -131,6 +148,7 @@ class RecordFormsGuiTest {
         form.comboBox("defect.severity").selectItem("high");
         form.textBox("defect.note").enterText("Crack in the plaster above the door frame.");
         form.textBox("defect.author").requireText("A. Inspector");
+        screenshot(form, "record-defect-form.png");
         form.button("defect.save").click();
         PaneTesting.await(pane, "the defect callback", () -> !added.isEmpty());
         Records.Defect d = added.get(0);
@@ -162,6 +180,15 @@ class RecordFormsGuiTest {
         assertThat(EventThread.call(() -> pane.bannerText())).startsWith("The note was not saved: ");
         assertThat(messages).anyMatch(m -> m.startsWith("Failed saving a note on EV5-101"));
         window.requireVisible();
+        java.awt.image.BufferedImage img = GuiActionRunner.execute(() -> {
+            java.awt.image.BufferedImage b = new java.awt.image.BufferedImage(pane.getWidth(), 260,
+                    java.awt.image.BufferedImage.TYPE_INT_RGB);
+            java.awt.Graphics2D g = b.createGraphics();
+            pane.printAll(g);
+            g.dispose();
+            return b;
+        });
+        javax.imageio.ImageIO.write(img, "png", Path.of("target/screenshots/record-pane-error.png").toFile());
         db = PaneTesting.seeded(dir);
         assertThat(db.inspections("EV5-101")).isEmpty();
     }

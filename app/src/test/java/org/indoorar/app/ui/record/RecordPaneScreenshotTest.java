@@ -44,6 +44,8 @@ class RecordPaneScreenshotTest {
             db.addInspection("EV5-103", "A. Inspector", "Door closer adjusted; the door latches again.");
             shoot(db, worker, "EV5-DUCT-S1", 2, "record-pane.png");
             shoot(db, worker, "EV5-103", 0, "record-pane-room.png");
+            shoot(db, worker, null, 0, "record-pane-empty.png");
+            shoot(db, worker, "EV5-NO-SUCH", 0, "record-pane-no-record.png");
         } finally {
             worker.shutdownNow();
         }
@@ -54,14 +56,15 @@ class RecordPaneScreenshotTest {
         JFrame frame = EventThread.call(() -> {
             JFrame f = new JFrame("record");
             f.setContentPane(pane);
-            f.setSize(440, 940);
+            f.setSize(440, id == null || id.contains("NO-SUCH") ? 300 : 940);
             f.addNotify(); // peers without showing the frame: validate() lays it out
             f.validate();
             pane.show(id, new Vec3(298712.4, 5039505.9, 66.35));
             return f;
         });
         try {
-            PaneTesting.await(pane, id, () -> pane.details().isPresent());
+            PaneTesting.await(pane, String.valueOf(id), () -> pane.details().isPresent()
+                    || pane.messageText() != null && !pane.messageText().startsWith("Loading"));
             BufferedImage img = EventThread.call(() -> {
                 for (int i = 1; i <= tick; i++) {
                     PaneTesting.named(pane, "record.step." + i, javax.swing.JCheckBox.class).orElseThrow().doClick(0);
