@@ -71,7 +71,7 @@ final class RecordDialogs {
         JTextField who = new JTextField(author == null ? "" : author, 24);
         who.setName("defect.author");
         Form f = new Form(parent, "Mark defect", "Defect of " + element);
-        f.row("At", new JLabel(point(point)));
+        f.row("At", Widgets.label(point(point)));
         f.row("Severity", severity);
         f.row("Note", new JScrollPane(note));
         f.row("Author", who);
@@ -114,7 +114,7 @@ final class RecordDialogs {
             dialog.setName("dialog." + title.toLowerCase(Locale.ROOT).replace(' ', '-'));
             JPanel content = new JPanel(new BorderLayout(0, 10));
             content.setBorder(BorderFactory.createEmptyBorder(14, 16, 12, 16));
-            JLabel h = new JLabel(heading);
+            JLabel h = Widgets.label(heading);
             h.setFont(h.getFont().deriveFont(java.awt.Font.BOLD));
             content.add(h, BorderLayout.NORTH);
             content.add(rows, BorderLayout.CENTER);

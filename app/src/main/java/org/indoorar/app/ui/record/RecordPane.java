@@ -79,6 +79,8 @@ public final class RecordPane extends JPanel {
     public static final String EMPTY_TEXT = "Pick an element: click it, or look at it for 2 s in AR";
 
     private static final DateTimeFormatter WHEN = DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm", Locale.ROOT);
+    /** Inspections and defects shown at most (the newest): a long history stays quick to show. */
+    static final int MAX_SHOWN = 50;
     private static final String CARD_MESSAGE = "message";
     private static final String CARD_RECORD = "record";
 
@@ -91,6 +93,7 @@ public final class RecordPane extends JPanel {
 
     private final List<Consumer<Defect>> defectListeners = new ArrayList<>();
     private final List<Consumer<String>> messageListeners = new ArrayList<>();
+    private final List<Consumer<String>> inspectorListeners = new ArrayList<>();
     /** Steps ticked per element id, for this session (the schema keeps no checklist). */
     private final Map<String, Set<Integer>> ticked = new HashMap<>();
 
@@ -100,7 +103,7 @@ public final class RecordPane extends JPanel {
     private transient Vec3 point;
     private transient ElementDetails details;
 
-    private final JLabel title = new JLabel(" ");
+    private final JLabel title = Widgets.label(" ");
     private final JLabel subtitle = Widgets.small(" ");
     private final JLabel picked = Widgets.small(" ");
     private final JPanel banner = new JPanel(new BorderLayout(8, 0));
@@ -181,6 +184,21 @@ public final class RecordPane extends JPanel {
     public void setInspectorName(String name) {
         EventThread.check();
         inspector = name == null || name.isBlank() ? System.getProperty("user.name", "inspector") : name.strip();
+    }
+
+    /** Called on the event thread when a form changes who signs (for the window's settings). */
+    public void onInspectorChanged(Consumer<String> l) {
+        EventThread.check();
+        inspectorListeners.add(Objects.requireNonNull(l, "listener"));
+    }
+
+    private void signedBy(String name) {
+        if (name != null && !name.isBlank() && !name.equals(inspector)) {
+            inspector = name;
+            for (Consumer<String> l : List.copyOf(inspectorListeners)) {
+                l.accept(name);
+            }
+        }
     }
 
     /** The inspector's name as last entered in a form (for the window's settings). Event thread. */
@@ -638,13 +656,14 @@ public final class RecordPane extends JPanel {
         if (list.isEmpty()) {
             col.add(Widgets.small("None recorded yet: Add note records one."));
         }
-        for (Inspection i : list) { // newest first, as the database returns them
+        for (Inspection i : list.subList(0, Math.min(list.size(), MAX_SHOWN))) { // newest first, as the database returns them
             JPanel entry = column(null);
             entry.setBorder(BorderFactory.createEmptyBorder(3, 0, 5, 0));
             entry.add(Widgets.small(when(i.at()) + "  \u00b7  " + i.inspector()));
             entry.add(Widgets.text(i.note()));
             col.add(entry);
         }
+        older(col, list.size(), "inspections");
         record.add(col);
     }
 
@@ -654,7 +673,7 @@ public final class RecordPane extends JPanel {
         if (list.isEmpty()) {
             col.add(Widgets.small("None recorded."));
         }
-        for (Defect x : list) {
+        for (Defect x : list.subList(0, Math.min(list.size(), MAX_SHOWN))) {
             JPanel entry = column(null);
             entry.setBorder(BorderFactory.createEmptyBorder(3, 0, 5, 0));
             JPanel line = new JPanel(new FlowLayout(FlowLayout.LEFT, 0, 0));
@@ -669,7 +688,15 @@ public final class RecordPane extends JPanel {
             entry.add(Widgets.small(RecordDialogs.point(x.point())));
             col.add(entry);
         }
+        older(col, list.size(), "defects");
         record.add(col);
+    }
+
+    private static void older(JPanel col, int n, String what) {
+        if (n > MAX_SHOWN) {
+            col.add(Widgets.small("and " + (n - MAX_SHOWN) + " older " + what + " (the newest " + MAX_SHOWN
+                    + " are shown; 'indoorar element show' lists them all)"));
+        }
     }
 
     private String when(OffsetDateTime t) {
@@ -720,7 +747,7 @@ public final class RecordPane extends JPanel {
             l.gridy = row;
             l.anchor = GridBagConstraints.NORTHWEST;
             l.insets = new Insets(2, 0, 2, 12);
-            JLabel k = new JLabel(label);
+            JLabel k = Widgets.label(label);
             k.setForeground(Widgets.secondary());
             panel.add(k, l);
             GridBagConstraints c = new GridBagConstraints();
@@ -752,7 +779,7 @@ public final class RecordPane extends JPanel {
         if (n.isEmpty()) {
             return;
         }
-        inspector = n.get().inspector();
+        signedBy(n.get().inspector());
         saving("Saving the note\u2026");
         submit("saving a note on " + id, () -> {
             Inspection i = db.addInspection(id, n.get().inspector(), n.get().text());
@@ -781,7 +808,7 @@ public final class RecordPane extends JPanel {
         if (in.isEmpty()) {
             return;
         }
-        inspector = in.get().author();
+        signedBy(in.get().author());
         saving("Saving the defect\u2026");
         submit("saving a defect of " + id, () -> {
             Defect x = db.addDefect(id, at, in.get().severity(), in.get().note(), in.get().author());

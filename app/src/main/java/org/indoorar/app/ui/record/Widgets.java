@@ -43,9 +43,26 @@ final class Widgets {
         return a;
     }
 
+    /**
+     * A label that shows its text as it is: the database's texts are never HTML (a name that starts
+     * with {@code <html>} would otherwise be rendered, and could load images from anywhere).
+     */
+    static JLabel label(String s) {
+        JLabel l = new JLabel();
+        plain(l);
+        l.setText(s);
+        return l;
+    }
+
+    /** Turns Swing's HTML rendering off for {@code l} (before its text is set). */
+    static <T extends JComponent> T plain(T l) {
+        l.putClientProperty("html.disable", Boolean.TRUE);
+        return l;
+    }
+
     /** A secondary line (dates, authors, ids): smaller and greyer. */
     static JLabel small(String s) {
-        JLabel l = new JLabel(s);
+        JLabel l = label(s);
         l.setFont(l.getFont().deriveFont(l.getFont().getSize2D() - 1f));
         l.setForeground(secondary());
         l.setAlignmentX(Component.LEFT_ALIGNMENT);
@@ -61,7 +78,7 @@ final class Widgets {
     static JComponent heading(String title, String count) {
         JPanel p = new JPanel(new BorderLayout(6, 0));
         p.setOpaque(false);
-        JLabel t = new JLabel(title);
+        JLabel t = label(title);
         t.setFont(t.getFont().deriveFont(Font.BOLD));
         p.add(t, BorderLayout.WEST);
         if (count != null) {
@@ -121,9 +138,12 @@ final class Widgets {
         private final Color fill;
 
         Chip(String text, Color fill) {
-            super(text);
+            plain(this);
+            setText(text);
             this.fill = fill;
-            setForeground(Color.WHITE);
+            // dark text on a light fill (low's yellow), white on the others
+            double luma = 0.299 * fill.getRed() + 0.587 * fill.getGreen() + 0.114 * fill.getBlue();
+            setForeground(luma > 160 ? new Color(0x3A, 0x30, 0x00) : Color.WHITE);
             setFont(getFont().deriveFont(Font.BOLD, getFont().getSize2D() - 1f));
             setBorder(BorderFactory.createEmptyBorder(1, 7, 1, 7));
             setOpaque(false);
@@ -153,7 +173,6 @@ final class Widgets {
 
     static final Color GREEN = new Color(0x2E, 0x9E, 0x44);
     static final Color AMBER = new Color(0xD9, 0x8E, 0x04);
-    static final Color ORANGE = new Color(0xE0, 0x6A, 0x1B);
     static final Color RED = new Color(0xC9, 0x30, 0x30);
     static final Color BLUE = new Color(0x2F, 0x6F, 0xD0);
     static final Color GREY = new Color(0x7A, 0x80, 0x8A);
@@ -177,15 +196,20 @@ final class Widgets {
         return status == null ? "unknown" : status.replace('-', ' ');
     }
 
-    /** The colour of a defect's severity (the same as the scene's spheres should use). */
+    /** The scene's defect spheres: low yellow, medium orange, high red (the same colours here). */
+    static final Color SEVERITY_LOW = new Color(0xF2, 0xD0, 0x1A);
+    static final Color SEVERITY_MEDIUM = new Color(0xF2, 0x7A, 0x00);
+    static final Color SEVERITY_HIGH = new Color(0xDB, 0x1A, 0x1A);
+
+    /** The colour of a defect's severity, as the scene's spheres show it. */
     static Color severityColour(String severity) {
         if (severity == null) {
             return GREY;
         }
         return switch (severity) {
-            case "low" -> AMBER;
-            case "medium" -> ORANGE;
-            case "high" -> RED;
+            case "low" -> SEVERITY_LOW;
+            case "medium" -> SEVERITY_MEDIUM;
+            case "high" -> SEVERITY_HIGH;
             default -> GREY;
         };
     }

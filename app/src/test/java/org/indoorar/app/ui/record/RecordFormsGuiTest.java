@@ -47,6 +47,7 @@ class RecordFormsGuiTest {
     final List<String> messages = Collections.synchronizedList(new ArrayList<>());
     final List<Records.Defect> added = Collections.synchronizedList(new ArrayList<>());
     final List<Boolean> onEdt = Collections.synchronizedList(new ArrayList<>());
+    final List<String> signers = Collections.synchronizedList(new ArrayList<>());
 
     @BeforeAll
     static void look() throws Exception {
@@ -63,6 +64,7 @@ class RecordFormsGuiTest {
         JFrame frame = GuiActionRunner.execute(() -> {
             pane = new RecordPane(db, worker, "A. Inspector");
             pane.onMessage(messages::add);
+            pane.onInspectorChanged(signers::add);
             pane.onDefectAdded(d -> {
                 onEdt.add(EventThread.isCurrent());
                 added.add(d);
@@ -113,6 +115,7 @@ class RecordFormsGuiTest {
         assertThat(messages).anyMatch(m -> m.startsWith("Note saved on EV 5.101 Office (EV5-101) by J. Roy"));
         // the name typed is the one the next form offers
         assertThat(EventThread.call(() -> pane.inspectorName())).isEqualTo("J. Roy");
+        assertThat(signers).containsExactly("J. Roy");
     }
 
     private static void screenshot(DialogFixture form, String file) throws Exception {
@@ -156,6 +159,7 @@ class RecordFormsGuiTest {
         assertThat(d.severity()).isEqualTo("high");
         assertThat(d.elementId()).isEqualTo("EV5-101");
         assertThat(onEdt).containsExactly(true);
+        assertThat(signers).isEmpty(); // the same inspector signed
         try (FacilityDatabase other = FacilityDatabase.open(PaneTesting.url(dir))) {
             assertThat(other.defects("EV5-101")).singleElement().satisfies(x -> {
                 assertThat(x.id()).isEqualTo(d.id());

@@ -326,6 +326,40 @@ class RecordPaneTest {
     }
 
     @Test
+    void aNameThatLooksLikeHtmlIsShownAsText() throws Exception {
+        Records.Element e = db.element("EV5-101").orElseThrow();
+        db.saveElement(e.withName("<html><b>Office</b><img src='http://example.invalid/x.png'>"));
+        EventThread.call(() -> {
+            pane.show("EV5-101", null);
+            return null;
+        });
+        await(pane, "EV5-101", () -> pane.details().isPresent());
+        EventThread.call(() -> {
+            javax.swing.JLabel title = named(pane, "record.title", javax.swing.JLabel.class).orElseThrow();
+            assertThat(title.getText()).isEqualTo("<html><b>Office</b><img src='http://example.invalid/x.png'>");
+            // Swing keeps the HTML view of a label that renders HTML under this client property
+            assertThat(title.getClientProperty("html")).isNull();
+            return null;
+        });
+    }
+
+    @Test
+    void aLongHistoryShowsTheNewestAndSaysHowManyMore() throws Exception {
+        int n = RecordPane.MAX_SHOWN + 7;
+        for (int i = 0; i < n; i++) {
+            db.addInspection("EV5-109", "A. Inspector", "round " + i);
+        }
+        EventThread.call(() -> {
+            pane.show("EV5-109", null);
+            return null;
+        });
+        await(pane, "EV5-109", () -> pane.details().isPresent());
+        String text = EventThread.call(() -> allText(pane));
+        assertThat(text).contains("and 7 older inspections", "round " + (n - 1)).doesNotContain("round 0\n");
+        assertThat(text.lines().filter(l -> l.startsWith("round ")).count()).isEqualTo(RecordPane.MAX_SHOWN);
+    }
+
+    @Test
     void attributeKeysReadAsWords() {
         assertThat(RecordPane.attributeLabel("area_m2")).isEqualTo("Area (m\u00b2)");
         assertThat(RecordPane.attributeLabel("fire_rating")).isEqualTo("Fire rating");
