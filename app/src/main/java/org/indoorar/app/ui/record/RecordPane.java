@@ -80,7 +80,7 @@ public final class RecordPane extends JPanel {
 
     private static final DateTimeFormatter WHEN = DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm", Locale.ROOT);
     /** Inspections and defects shown at most (the newest): a long history stays quick to show. */
-    static final int MAX_SHOWN = 50;
+    static final int MAX_SHOWN = 20;
     private static final String CARD_MESSAGE = "message";
     private static final String CARD_RECORD = "record";
 
@@ -101,7 +101,12 @@ public final class RecordPane extends JPanel {
     private long request;
     private String elementId;
     private transient Vec3 point;
+    /** The record read (buttons act on it) and the record shown whole (once the last slice is built). */
     private transient ElementDetails details;
+    private transient ElementDetails shown;
+    private long displayToken;
+    /** The longest slice of building a record on the event thread. */
+    private static final long SLICE_NANOS = 25_000_000L;
 
     private final JLabel title = Widgets.label(" ");
     private final JLabel subtitle = Widgets.small(" ");
@@ -149,6 +154,8 @@ public final class RecordPane extends JPanel {
         elementId = elementIdOrNull == null || elementIdOrNull.isBlank() ? null : elementIdOrNull.strip();
         point = pickedWorldPointOrNull != null && pickedWorldPointOrNull.isFinite() ? pickedWorldPointOrNull : null;
         details = null;
+        shown = null;
+        displayToken++;
         hideBanner();
         picked.setText(point == null ? " " : "Picked at " + RecordDialogs.point(point));
         picked.setVisible(point != null && elementId != null);
@@ -222,7 +229,7 @@ public final class RecordPane extends JPanel {
     /** The record shown, or empty while loading, before a pick, or when there is none. Event thread. */
     public Optional<ElementDetails> details() {
         EventThread.check();
-        return Optional.ofNullable(details);
+        return Optional.ofNullable(shown);
     }
 
     /** Reads the shown element's record again (another user may have added to it). Event thread. */
@@ -478,24 +485,48 @@ public final class RecordPane extends JPanel {
         subtitle.setText(sub.toString());
 
         int scroll = recordScroll.getVerticalScrollBar().getValue();
-        boolean same = record.getClientProperty("element") != null && record.getClientProperty("element").equals(e.id());
+        boolean same = e.id().equals(record.getClientProperty("element"));
         record.removeAll();
         record.putClientProperty("element", e.id());
+        List<Runnable> parts = new ArrayList<>();
         if (d.room() != null) {
-            roomSection(d.room());
+            parts.add(() -> roomSection(d.room()));
         }
-        attributesSection(e, d.room());
-        documentsSection(d.documents());
-        instructionsSection(e.id(), d.instructions());
-        inspectionsSection(d.inspections());
-        defectsSection(d.defects());
-        record.add(Box.createVerticalGlue());
-        record.revalidate();
-        record.repaint();
+        parts.add(() -> attributesSection(e, d.room()));
+        parts.add(() -> documentsSection(d.documents()));
+        parts.add(() -> instructionsSection(e.id(), d.instructions()));
+        inspectionsSection(parts, d.inspections());
+        defectsSection(parts, d.defects());
         cards.show(body, CARD_RECORD);
         card = CARD_RECORD;
         int keep = same ? scroll : 0;
-        EventThread.run(() -> recordScroll.getVerticalScrollBar().setValue(keep));
+        long token = ++displayToken;
+        // built in slices of at most SLICE_NANOS, each its own event, so that a long record
+        // never holds the event thread (it is shown as it is built)
+        Runnable slice = new Runnable() {
+            int next;
+
+            @Override
+            public void run() {
+                if (token != displayToken) {
+                    return; // another record (or the empty state) was asked for meanwhile
+                }
+                long start = System.nanoTime();
+                do {
+                    parts.get(next++).run();
+                } while (next < parts.size() && System.nanoTime() - start < SLICE_NANOS);
+                record.revalidate();
+                record.repaint();
+                if (next < parts.size()) {
+                    java.awt.EventQueue.invokeLater(this);
+                } else {
+                    record.add(Box.createVerticalGlue());
+                    shown = d;
+                    java.awt.EventQueue.invokeLater(() -> recordScroll.getVerticalScrollBar().setValue(keep));
+                }
+            }
+        };
+        slice.run();
     }
 
     private void roomSection(Room r) {
@@ -560,7 +591,7 @@ public final class RecordPane extends JPanel {
             JPanel text = new JPanel();
             text.setLayout(new BoxLayout(text, BoxLayout.Y_AXIS));
             text.setOpaque(false);
-            JTextArea t = Widgets.text(doc.title());
+            WrapText t = new WrapText(doc.title());
             text.add(t);
             String where = doc.stored() ? "stored file " + (doc.fileName() == null ? "" : doc.fileName())
                     : doc.link() == null ? "" : doc.link();
@@ -599,7 +630,7 @@ public final class RecordPane extends JPanel {
             box.getAccessibleContext().setAccessibleName(s.step() + ". " + s.text());
             box.setOpaque(false);
             box.setVerticalAlignment(SwingConstants.TOP);
-            JTextArea t = Widgets.text(s.step() + ". " + s.text());
+            WrapText t = new WrapText(s.step() + ". " + s.text());
             t.setName("record.step." + s.step() + ".text");
             t.setCursor(Cursor.getPredefinedCursor(Cursor.HAND_CURSOR));
             Runnable mark = () -> {
@@ -617,9 +648,7 @@ public final class RecordPane extends JPanel {
             t.addMouseListener(new MouseAdapter() {
                 @Override
                 public void mouseClicked(MouseEvent ev) {
-                    if (t.getSelectedText() == null) {
-                        box.doClick();
-                    }
+                    box.doClick();
                 }
             });
             JPanel boxCell = new JPanel(new BorderLayout());
@@ -650,30 +679,44 @@ public final class RecordPane extends JPanel {
         return null;
     }
 
-    private void inspectionsSection(List<Inspection> list) {
-        record.add(Widgets.heading("Inspections", count(list.size())));
+    private void inspectionsSection(List<Runnable> parts, List<Inspection> list) {
         JPanel col = column("record.inspections");
-        if (list.isEmpty()) {
-            col.add(Widgets.small("None recorded yet: Add note records one."));
-        }
+        parts.add(() -> {
+            record.add(Widgets.heading("Inspections", count(list.size())));
+            if (list.isEmpty()) {
+                col.add(Widgets.small("None recorded yet: Add note records one."));
+            }
+            record.add(col);
+        });
         for (Inspection i : list.subList(0, Math.min(list.size(), MAX_SHOWN))) { // newest first, as the database returns them
-            JPanel entry = column(null);
-            entry.setBorder(BorderFactory.createEmptyBorder(3, 0, 5, 0));
-            entry.add(Widgets.small(when(i.at()) + "  \u00b7  " + i.inspector()));
-            entry.add(Widgets.text(i.note()));
-            col.add(entry);
+            parts.add(() -> {
+                JPanel entry = column(null);
+                entry.setBorder(BorderFactory.createEmptyBorder(3, 0, 5, 0));
+                entry.add(Widgets.small(when(i.at()) + "  \u00b7  " + i.inspector()));
+                entry.add(new WrapText(i.note()));
+                col.add(entry);
+            });
         }
-        older(col, list.size(), "inspections");
-        record.add(col);
+        parts.add(() -> older(col, list.size(), "inspections"));
     }
 
-    private void defectsSection(List<Defect> list) {
-        record.add(Widgets.heading("Defects", count(list.size())));
+    private void defectsSection(List<Runnable> parts, List<Defect> list) {
         JPanel col = column("record.defects");
-        if (list.isEmpty()) {
-            col.add(Widgets.small("None recorded."));
-        }
+        parts.add(() -> {
+            record.add(Widgets.heading("Defects", count(list.size())));
+            if (list.isEmpty()) {
+                col.add(Widgets.small("None recorded."));
+            }
+            record.add(col);
+        });
         for (Defect x : list.subList(0, Math.min(list.size(), MAX_SHOWN))) {
+            parts.add(() -> defectEntry(col, x));
+        }
+        parts.add(() -> older(col, list.size(), "defects"));
+    }
+
+    private void defectEntry(JPanel col, Defect x) {
+        {
             JPanel entry = column(null);
             entry.setBorder(BorderFactory.createEmptyBorder(3, 0, 5, 0));
             JPanel line = new JPanel(new FlowLayout(FlowLayout.LEFT, 0, 0));
@@ -684,12 +727,10 @@ public final class RecordPane extends JPanel {
             line.add(Widgets.small(when(x.at()) + "  \u00b7  " + x.author()));
             entry.add(Widgets.fullWidth(line));
             entry.add(Box.createVerticalStrut(2));
-            entry.add(Widgets.text(x.note()));
+            entry.add(new WrapText(x.note()));
             entry.add(Widgets.small(RecordDialogs.point(x.point())));
             col.add(entry);
         }
-        older(col, list.size(), "defects");
-        record.add(col);
     }
 
     private static void older(JPanel col, int n, String what) {
@@ -719,7 +760,7 @@ public final class RecordPane extends JPanel {
     }
 
     private static JComponent value(String name, String text) {
-        JTextArea v = Widgets.text(text == null || text.isBlank() ? "\u2014" : text);
+        WrapText v = new WrapText(text == null || text.isBlank() ? "\u2014" : text);
         if (name != null) {
             v.setName(name);
         }

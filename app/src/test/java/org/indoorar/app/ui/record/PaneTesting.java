@@ -115,6 +115,8 @@ final class PaneTesting {
             t = l.getText();
         } else if (c instanceof JTextComponent tc) {
             t = tc.getText();
+        } else if (c instanceof WrapText w) {
+            t = w.getText();
         } else if (c instanceof AbstractButton b) {
             t = b.getText();
         }

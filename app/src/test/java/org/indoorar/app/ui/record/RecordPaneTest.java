@@ -20,7 +20,6 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.RejectedExecutionException;
 import javax.swing.JButton;
 import javax.swing.JCheckBox;
-import javax.swing.JTextArea;
 import org.indoorar.app.ui.EventThread;
 import org.indoorar.data.FacilityDatabase;
 import org.indoorar.data.Records;
@@ -82,9 +81,9 @@ class RecordPaneTest {
         await(pane, "the record of EV5-101", () -> pane.details().isPresent());
         String text = EventThread.call(() -> allText(pane));
         // rooms.csv: EV5-101,EV 5.101,Office,Prof. Marie Gagnon,Mon 10:00-12:00; Thu 14:00-15:30,available
-        assertThat(EventThread.call(() -> named(pane, "record.room.number", JTextArea.class).orElseThrow().getText()))
+        assertThat(EventThread.call(() -> named(pane, "record.room.number", WrapText.class).orElseThrow().getText()))
                 .isEqualTo("EV 5.101");
-        assertThat(EventThread.call(() -> named(pane, "record.room.occupant", JTextArea.class).orElseThrow().getText()))
+        assertThat(EventThread.call(() -> named(pane, "record.room.occupant", WrapText.class).orElseThrow().getText()))
                 .isEqualTo("Prof. Marie Gagnon");
         assertThat(text).contains("EV 5.101 Office", "Room", "EV5-101", "Mon 10:00-12:00; Thu 14:00-15:30", "available");
         // elements.csv: area_m2=28.7; number and use are not repeated under the room's own rows
