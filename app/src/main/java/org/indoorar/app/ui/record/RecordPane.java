@@ -105,8 +105,8 @@ public final class RecordPane extends JPanel {
     private transient ElementDetails details;
     private transient ElementDetails shown;
     private long displayToken;
-    /** The longest slice of building a record on the event thread. */
-    private static final long SLICE_NANOS = 25_000_000L;
+    /** The longest slice of building a record on the event thread (0: one part a slice, for tests). */
+    long sliceNanos = 25_000_000L;
 
     private final JLabel title = Widgets.label(" ");
     private final JLabel subtitle = Widgets.small(" ");
@@ -501,7 +501,7 @@ public final class RecordPane extends JPanel {
         card = CARD_RECORD;
         int keep = same ? scroll : 0;
         long token = ++displayToken;
-        // built in slices of at most SLICE_NANOS, each its own event, so that a long record
+        // built in slices of at most sliceNanos, each its own event, so that a long record
         // never holds the event thread (it is shown as it is built)
         Runnable slice = new Runnable() {
             int next;
@@ -514,7 +514,7 @@ public final class RecordPane extends JPanel {
                 long start = System.nanoTime();
                 do {
                     parts.get(next++).run();
-                } while (next < parts.size() && System.nanoTime() - start < SLICE_NANOS);
+                } while (next < parts.size() && System.nanoTime() - start < sliceNanos);
                 record.revalidate();
                 record.repaint();
                 if (next < parts.size()) {

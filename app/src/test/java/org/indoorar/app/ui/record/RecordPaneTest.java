@@ -359,6 +359,31 @@ class RecordPaneTest {
     }
 
     @Test
+    void aLongRecordStillBeingBuiltGivesWayToTheNextPick() throws Exception {
+        for (int i = 0; i < RecordPane.MAX_SHOWN; i++) {
+            db.addInspection("EV5-111", "A. Inspector", "long history " + i);
+            db.addDefect("EV5-111", new org.indoorar.common.geom.Vec3(298700 + i, 5039500, 64), "low", "long defect " + i, "A");
+        }
+        HeldExecutor held = new HeldExecutor();
+        RecordPane p = EventThread.call(() -> new RecordPane(db, held, "A. Inspector"));
+        EventThread.call(() -> {
+            p.sliceNanos = 0; // one part an event: the next pick surely comes between two slices
+            p.show("EV5-111", null);
+            return null;
+        });
+        held.takeFirst().run(); // EV5-111's record is read; its slices are queued on the event thread...
+        EventThread.run(() -> p.show("EV5-113", null)); // ...and the next pick comes in among them
+        PaneTesting.await(p, "the second read", () -> held.size() == 1);
+        held.takeFirst().run();
+        await(p, "EV5-113", () -> p.details().isPresent());
+        PaneTesting.drain();
+        Thread.sleep(100);
+        PaneTesting.drain();
+        assertThat(EventThread.call(() -> p.details().orElseThrow().element().id())).isEqualTo("EV5-113");
+        assertThat(EventThread.call(() -> allText(p))).doesNotContain("long history", "long defect");
+    }
+
+    @Test
     void attributeKeysReadAsWords() {
         assertThat(RecordPane.attributeLabel("area_m2")).isEqualTo("Area (m\u00b2)");
         assertThat(RecordPane.attributeLabel("fire_rating")).isEqualTo("Fire rating");
