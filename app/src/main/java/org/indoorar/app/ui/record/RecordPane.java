@@ -585,10 +585,10 @@ public final class RecordPane extends JPanel {
         record.add(Widgets.heading("Documents", count(docs.size())));
         JPanel list = column("record.documents");
         for (Document doc : docs) {
-            JPanel row = new JPanel(new BorderLayout(8, 0));
+            JPanel row = new Widgets.Row(new BorderLayout(8, 0));
             row.setOpaque(false);
             row.setBorder(BorderFactory.createEmptyBorder(3, 0, 3, 0));
-            JPanel text = new JPanel();
+            JPanel text = new Widgets.Row(null);
             text.setLayout(new BoxLayout(text, BoxLayout.Y_AXIS));
             text.setOpaque(false);
             WrapText t = new WrapText(doc.title());
@@ -621,7 +621,7 @@ public final class RecordPane extends JPanel {
         record.add(head);
         JPanel list = column("record.instructions");
         for (Instruction s : steps) {
-            JPanel row = new JPanel(new BorderLayout(4, 0));
+            JPanel row = new Widgets.Row(new BorderLayout(4, 0));
             row.setOpaque(false);
             row.setBorder(BorderFactory.createEmptyBorder(2, 0, 2, 0));
             JCheckBox box = new JCheckBox();
@@ -719,7 +719,7 @@ public final class RecordPane extends JPanel {
         {
             JPanel entry = column(null);
             entry.setBorder(BorderFactory.createEmptyBorder(3, 0, 5, 0));
-            JPanel line = new JPanel(new FlowLayout(FlowLayout.LEFT, 0, 0));
+            JPanel line = new Widgets.Row(new FlowLayout(FlowLayout.LEFT, 0, 0));
             line.setOpaque(false);
             Widgets.Chip sev = new Widgets.Chip(x.severity(), Widgets.severityColour(x.severity()));
             line.add(sev);
@@ -749,7 +749,7 @@ public final class RecordPane extends JPanel {
     }
 
     private static JPanel column(String name) {
-        JPanel p = new JPanel();
+        JPanel p = new Widgets.Row(null);
         p.setLayout(new BoxLayout(p, BoxLayout.Y_AXIS));
         p.setOpaque(false);
         p.setAlignmentX(LEFT_ALIGNMENT);
@@ -773,7 +773,7 @@ public final class RecordPane extends JPanel {
 
     /** Label/value rows, the labels in a column of their own. */
     private static final class Grid {
-        final JPanel panel = new JPanel(new GridBagLayout());
+        final JPanel panel = new Widgets.Row(new GridBagLayout());
         int row;
 
         Grid(String name) {

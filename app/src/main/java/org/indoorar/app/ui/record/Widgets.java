@@ -76,7 +76,7 @@ final class Widgets {
 
     /** A section's heading: bold title, a count in grey, a rule under it. */
     static JComponent heading(String title, String count) {
-        JPanel p = new JPanel(new BorderLayout(6, 0));
+        JPanel p = new Row(new BorderLayout(6, 0));
         p.setOpaque(false);
         JLabel t = label(title);
         t.setFont(t.getFont().deriveFont(Font.BOLD));
@@ -96,6 +96,25 @@ final class Widgets {
     static <T extends JComponent> T fullWidth(T c) {
         c.setAlignmentX(Component.LEFT_ALIGNMENT);
         return c;
+    }
+
+    /**
+     * A panel of a vertical box that is never taller than it asks to be (a box gives extra height
+     * to every child that may grow: the rows of a list would open gaps between them).
+     */
+    static final class Row extends JPanel {
+        private static final long serialVersionUID = 1L;
+
+        Row(java.awt.LayoutManager layout) {
+            super(layout);
+            setOpaque(false);
+            setAlignmentX(Component.LEFT_ALIGNMENT);
+        }
+
+        @Override
+        public Dimension getMaximumSize() {
+            return new Dimension(Integer.MAX_VALUE, getPreferredSize().height);
+        }
     }
 
     /** A vertical box that takes the width of its scroll pane (so text wraps) and scrolls vertically. */

@@ -28,6 +28,7 @@ final class WrapText extends JComponent {
     private transient List<String> lines = List.of();
     private int linesWidth = -1;
     private Font linesFont;
+    private boolean relayoutPending;
 
     WrapText(String text) {
         this.text = text == null ? "" : text;
@@ -97,9 +98,16 @@ final class WrapText extends JComponent {
     public void reshape(int x, int y, int w, int h) {
         int before = getWidth();
         super.reshape(x, y, w, h);
-        if (w != before && lines(textWidth()).size() * getFontMetrics(getFont()).getHeight() != h - getInsets().top
-                - getInsets().bottom) {
-            revalidate(); // another width, another height
+        if (w != before && !relayoutPending && lines(textWidth()).size() * getFontMetrics(getFont()).getHeight()
+                != h - getInsets().top - getInsets().bottom) {
+            // another width, another height: lay out again, after this layout (during it, the
+            // parents would mark themselves valid again when they finish, and the new height be lost)
+            relayoutPending = true;
+            java.awt.EventQueue.invokeLater(() -> {
+                relayoutPending = false;
+                revalidate();
+                repaint();
+            });
         }
     }
 

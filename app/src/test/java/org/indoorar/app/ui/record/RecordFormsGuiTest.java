@@ -134,6 +134,34 @@ class RecordFormsGuiTest {
     }
 
     @Test
+    void wrappedTextInAShownWindowIsAsTallAsItsLines() throws Exception {
+        EventThread.call(() -> {
+            pane.show("EV5-DUCT-S1", PICKED);
+            return null;
+        });
+        PaneTesting.await(pane, "EV5-DUCT-S1", () -> pane.details().isPresent());
+        window.resizeWidthTo(380); // narrower: the texts wrap again
+        Thread.sleep(200);
+        PaneTesting.drain();
+        EventThread.call(() -> {
+            List<WrapText> texts = new ArrayList<>();
+            PaneTesting.find(pane, c -> {
+                if (c instanceof WrapText w && w.isShowing()) {
+                    texts.add(w);
+                }
+                return false;
+            });
+            assertThat(texts).hasSizeGreaterThan(10);
+            for (WrapText w : texts) {
+                int lines = WrapText.wrap(w.getText(), w.getFontMetrics(w.getFont()), w.getWidth()).size();
+                assertThat(w.getHeight()).as("height of '%s' at width %d", w.getText(), w.getWidth())
+                        .isEqualTo(lines * w.getFontMetrics(w.getFont()).getHeight());
+            }
+            return null;
+        });
+    }
+
+    @Test
     void aCancelledNoteSavesNothing() throws Exception {
         window.button("record.addNote").click();
         DialogFixture form = window.dialog("dialog.add-note");

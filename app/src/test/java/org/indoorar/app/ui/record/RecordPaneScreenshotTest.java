@@ -65,10 +65,16 @@ class RecordPaneScreenshotTest {
         try {
             PaneTesting.await(pane, String.valueOf(id), () -> pane.details().isPresent()
                     || pane.messageText() != null && !pane.messageText().startsWith("Loading"));
-            BufferedImage img = EventThread.call(() -> {
+            PaneTesting.drain(); // the relayouts that wrapped text asks for once it has its width
+            EventThread.call(() -> {
                 for (int i = 1; i <= tick; i++) {
                     PaneTesting.named(pane, "record.step." + i, javax.swing.JCheckBox.class).orElseThrow().doClick(0);
                 }
+                frame.validate(); // the first layout: wrapped text learns its width and asks for another
+                return null;
+            });
+            PaneTesting.drain();
+            BufferedImage img = EventThread.call(() -> {
                 frame.validate();
                 PaneTesting.find(pane, c -> c instanceof JScrollPane).map(JScrollPane.class::cast).orElseThrow()
                         .getVerticalScrollBar().setValue(0);
