@@ -126,6 +126,27 @@ final class WrapText extends JComponent {
         g2.dispose();
     }
 
+    @Override
+    public javax.accessibility.AccessibleContext getAccessibleContext() {
+        if (accessibleContext == null) {
+            accessibleContext = new AccessibleJComponent() {
+                private static final long serialVersionUID = 1L;
+
+                @Override
+                public javax.accessibility.AccessibleRole getAccessibleRole() {
+                    return javax.accessibility.AccessibleRole.LABEL;
+                }
+
+                @Override
+                public String getAccessibleName() {
+                    String n = super.getAccessibleName();
+                    return n != null ? n : text; // a screen reader reads the text, as a label's
+                }
+            };
+        }
+        return accessibleContext;
+    }
+
     /** Greedy word wrap of {@code s} at {@code width} pixels; each newline starts a new line. */
     static List<String> wrap(String s, FontMetrics fm, int width) {
         List<String> out = new ArrayList<>();

@@ -31,6 +31,13 @@ class WrapTextTest {
     }
 
     @Test
+    void aScreenReaderReadsTheTextAsALabel() {
+        WrapText t = new WrapText("Hangers 3 and 4 checked: tight.");
+        assertThat(t.getAccessibleContext().getAccessibleName()).isEqualTo("Hangers 3 and 4 checked: tight.");
+        assertThat(t.getAccessibleContext().getAccessibleRole()).isEqualTo(javax.accessibility.AccessibleRole.LABEL);
+    }
+
+    @Test
     void aWordWiderThanTheLineIsCutAndNewlinesStartLines() {
         String path = "documents/a-very-long-file-name-without-any-space-in-it-at-all.md";
         List<String> lines = WrapText.wrap("see\n" + path, FM, 90);
