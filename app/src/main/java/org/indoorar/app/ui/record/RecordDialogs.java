@@ -46,11 +46,12 @@ final class RecordDialogs {
     }
 
     /** Asks for an inspection note on {@code element}. Event thread; blocks in a modal loop. */
-    static Optional<Note> askNote(Component parent, String element, String inspector) {
+    static Optional<Note> askNote(Component parent, String element, String inspector, String draft) {
         EventThread.check();
         JTextField who = new JTextField(inspector == null ? "" : inspector, 24);
         who.setName("note.inspector");
         JTextArea text = area("note.text");
+        text.setText(draft == null ? "" : draft);
         Form f = new Form(parent, "Add note", "Inspection note on " + element);
         f.row("Inspector", who);
         f.row("Note", new JScrollPane(text));
@@ -62,12 +63,14 @@ final class RecordDialogs {
     }
 
     /** Asks for a defect of {@code element} at {@code point}. Event thread; blocks in a modal loop. */
-    static Optional<DefectInput> askDefect(Component parent, String element, Vec3 point, String author) {
+    static Optional<DefectInput> askDefect(Component parent, String element, Vec3 point, String author,
+                                           DefectInput draft) {
         EventThread.check();
         JComboBox<String> severity = new JComboBox<>(Records.SEVERITIES.toArray(String[]::new));
         severity.setName("defect.severity");
-        severity.setSelectedItem("medium");
+        severity.setSelectedItem(draft == null ? "medium" : draft.severity());
         JTextArea note = area("defect.note");
+        note.setText(draft == null ? "" : draft.note());
         JTextField who = new JTextField(author == null ? "" : author, 24);
         who.setName("defect.author");
         Form f = new Form(parent, "Mark defect", "Defect of " + element);
@@ -131,6 +134,8 @@ final class RecordDialogs {
             cancel.addActionListener(e -> dialog.dispose());
             dialog.getRootPane().registerKeyboardAction(e -> dialog.dispose(),
                     KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0), JComponent.WHEN_IN_FOCUSED_WINDOW);
+            // Enter in a note is a new line; Ctrl+Enter saves from anywhere in the form
+            save.setToolTipText("Save (Ctrl+Enter)");
         }
 
         void row(String label, JComponent field) {
@@ -179,7 +184,31 @@ final class RecordDialogs {
             check.run();
         }
 
+        /** Ctrl+Enter in any field saves (in a note, Enter alone is a new line). */
+        private void saveOnCtrlEnter(Component c) {
+            if (c instanceof JComponent j) {
+                KeyStroke ks = KeyStroke.getKeyStroke(KeyEvent.VK_ENTER, java.awt.event.InputEvent.CTRL_DOWN_MASK);
+                j.getInputMap(JComponent.WHEN_FOCUSED).put(ks, "indoorar.save");
+                j.getActionMap().put("indoorar.save", new javax.swing.AbstractAction() {
+                    private static final long serialVersionUID = 1L;
+
+                    @Override
+                    public void actionPerformed(java.awt.event.ActionEvent e) {
+                        if (save.isEnabled()) {
+                            save.doClick(0);
+                        }
+                    }
+                });
+            }
+            if (c instanceof java.awt.Container k) {
+                for (Component x : k.getComponents()) {
+                    saveOnCtrlEnter(x);
+                }
+            }
+        }
+
         void show(Component focus) {
+            saveOnCtrlEnter(rows);
             dialog.pack();
             dialog.setLocationRelativeTo(dialog.getOwner());
             SwingUtilities.invokeLater(focus::requestFocusInWindow);

@@ -94,6 +94,9 @@ public final class RecordPane extends JPanel {
     private final List<Consumer<Defect>> defectListeners = new ArrayList<>();
     private final List<Consumer<String>> messageListeners = new ArrayList<>();
     private final List<Consumer<String>> inspectorListeners = new ArrayList<>();
+    /** What a failed save held, per element id, offered again by the next form. */
+    private final Map<String, String> unsavedNotes = new HashMap<>();
+    private final transient Map<String, RecordDialogs.DefectInput> unsavedDefects = new HashMap<>();
     /** Steps ticked per element id, for this session (the schema keeps no checklist). */
     private final Map<String, Set<Integer>> ticked = new HashMap<>();
 
@@ -816,10 +819,11 @@ public final class RecordPane extends JPanel {
         }
         String id = details.element().id();
         String what = label(details);
-        Optional<RecordDialogs.Note> n = RecordDialogs.askNote(this, what, inspector);
+        Optional<RecordDialogs.Note> n = RecordDialogs.askNote(this, what, inspector, unsavedNotes.get(id));
         if (n.isEmpty()) {
             return;
         }
+        unsavedNotes.remove(id);
         signedBy(n.get().inspector());
         saving("Saving the note\u2026");
         submit("saving a note on " + id, () -> {
@@ -833,7 +837,8 @@ public final class RecordPane extends JPanel {
             };
         }, m -> {
             saving(null);
-            showBanner("The note was not saved: " + m, true);
+            unsavedNotes.put(id, n.get().text()); // the next form offers it again: nothing typed is lost
+            showBanner("The note was not saved: " + m + " (Add note offers it again)", true);
         });
     }
 
@@ -845,10 +850,11 @@ public final class RecordPane extends JPanel {
         String id = details.element().id();
         String what = label(details);
         Vec3 at = point;
-        Optional<RecordDialogs.DefectInput> in = RecordDialogs.askDefect(this, what, at, inspector);
+        Optional<RecordDialogs.DefectInput> in = RecordDialogs.askDefect(this, what, at, inspector, unsavedDefects.get(id));
         if (in.isEmpty()) {
             return;
         }
+        unsavedDefects.remove(id);
         signedBy(in.get().author());
         saving("Saving the defect\u2026");
         submit("saving a defect of " + id, () -> {
@@ -865,7 +871,8 @@ public final class RecordPane extends JPanel {
             };
         }, m -> {
             saving(null);
-            showBanner("The defect was not saved: " + m, true);
+            unsavedDefects.put(id, in.get());
+            showBanner("The defect was not saved: " + m + " (Mark defect offers it again)", true);
         });
     }
 

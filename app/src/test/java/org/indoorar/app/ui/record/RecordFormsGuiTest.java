@@ -91,6 +91,10 @@ class RecordFormsGuiTest {
         db.close();
     }
 
+    /** The robot reads modifiers as the old masks (CTRL_MASK), not the *_DOWN_MASK ones. */
+    @SuppressWarnings("deprecation")
+    private static final int CTRL = java.awt.event.InputEvent.CTRL_MASK;
+
     @Test
     void aNoteTypedInTheFormIsSavedAndSeenByAnotherUser() throws Exception {
         window.button("record.addNote").click();
@@ -101,7 +105,8 @@ class RecordFormsGuiTest {
         form.textBox("note.text").enterText("Thermostat reads 2 degrees high; recalibration requested.");
         form.button("note.save").requireEnabled();
         screenshot(form, "record-note-form.png");
-        form.button("note.save").click();
+        form.textBox("note.text").pressAndReleaseKey(org.assertj.swing.core.KeyPressInfo.keyCode(
+                java.awt.event.KeyEvent.VK_ENTER).modifiers(CTRL)); // Ctrl+Enter saves
         PaneTesting.await(pane, "the note in the pane",
                 () -> pane.details().map(d -> !d.inspections().isEmpty()).orElse(false));
         assertThat(EventThread.call(() -> PaneTesting.allText(pane)))
@@ -209,9 +214,15 @@ class RecordFormsGuiTest {
         db.close(); // the database goes away while the form is open
         form.button("note.save").click();
         PaneTesting.await(pane, "the error", () -> pane.bannerText() != null);
-        assertThat(EventThread.call(() -> pane.bannerText())).startsWith("The note was not saved: ");
+        assertThat(EventThread.call(() -> pane.bannerText())).startsWith("The note was not saved: ")
+                .endsWith("(Add note offers it again)");
         assertThat(messages).anyMatch(m -> m.startsWith("Failed saving a note on EV5-101"));
         window.requireVisible();
+        // what was typed is not lost: the next form offers it
+        window.button("record.addNote").click();
+        DialogFixture again = window.dialog("dialog.add-note");
+        again.textBox("note.text").requireText("too late");
+        again.button("note.cancel").click();
         java.awt.image.BufferedImage img = GuiActionRunner.execute(() -> {
             java.awt.image.BufferedImage b = new java.awt.image.BufferedImage(pane.getWidth(), 260,
                     java.awt.image.BufferedImage.TYPE_INT_RGB);
