@@ -307,6 +307,28 @@ class RecordPaneTest {
     }
 
     @Test
+    void anAddressIsOpenedInTheBrowser() throws Exception {
+        Path csv = dir.resolve("documents.csv");
+        Files.writeString(csv, "element_id,title,kind,link\nEV5-101,Occupant's web page,web page,https://example.org/staff/gagnon\n");
+        db.importFiles(List.of(csv));
+        FakeOpener opener = new FakeOpener();
+        EventThread.call(() -> {
+            pane.opener = opener;
+            pane.show("EV5-101", null);
+            return null;
+        });
+        await(pane, "EV5-101", () -> pane.details().isPresent());
+        EventThread.call(() -> {
+            long id = pane.details().orElseThrow().documents().get(0).id();
+            named(pane, "record.document." + id, JButton.class).orElseThrow().doClick(0);
+            return null;
+        });
+        await(pane, "the browser", () -> !opener.asked.isEmpty());
+        assertThat(opener.asked).containsExactly(URI.create("https://example.org/staff/gagnon"));
+        await(pane, "the message", () -> messages.contains("Opened Occupant's web page."));
+    }
+
+    @Test
     void aLinkToAMissingFileIsAnInlineError() throws Exception {
         EventThread.call(() -> {
             pane.opener = new FakeOpener();
