@@ -8,11 +8,20 @@ import java.awt.image.BufferedImage;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
-/** The word wrap alone, on the metrics of a font drawn into an image (no display needed). */
+/**
+ * The word wrap alone, on the metrics of a font drawn into an image. AWT's fonts need the display
+ * here (the build does not run AWT headless), so it skips without one like the pane's tests.
+ */
 class WrapTextTest {
 
-    private static final FontMetrics FM = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB).createGraphics()
-            .getFontMetrics(new Font(Font.SANS_SERIF, Font.PLAIN, 13));
+    private static FontMetrics FM;
+
+    @org.junit.jupiter.api.BeforeAll
+    static void metrics() {
+        PaneTesting.needsADisplay();
+        FM = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB).createGraphics()
+                .getFontMetrics(new Font(Font.SANS_SERIF, Font.PLAIN, 13));
+    }
 
     @Test
     void linesFitTheWidthAndKeepEveryWordInOrder() {
