@@ -56,6 +56,7 @@
     <logback.version>1.5.18</logback.version>
     <junit.version>5.13.4</junit.version>
     <assertj.version>3.27.6</assertj.version>
+    <assertj-swing.version>3.17.1</assertj-swing.version>
     <archunit.version>1.5.0</archunit.version>
     <jazzer.version>0.30.0</jazzer.version>
     <!-- scene's tests: the render-thread warden's checks woven into jME's scene graph -->
@@ -112,6 +113,7 @@
       <!-- tests -->
       <dependency><groupId>org.assertj</groupId><artifactId>assertj-core</artifactId><version>${assertj.version}</version></dependency>
       <dependency><groupId>com.tngtech.archunit</groupId><artifactId>archunit-junit5</artifactId><version>${archunit.version}</version></dependency>
+      <dependency><groupId>org.assertj</groupId><artifactId>assertj-swing-junit</artifactId><version>${assertj-swing.version}</version></dependency>
       <dependency><groupId>com.code-intelligence</groupId><artifactId>jazzer-junit</artifactId><version>${jazzer.version}</version></dependency>
       <dependency><groupId>net.bytebuddy</groupId><artifactId>byte-buddy</artifactId><version>${byte-buddy.version}</version></dependency>
       <dependency><groupId>net.bytebuddy</groupId><artifactId>byte-buddy-agent</artifactId><version>${byte-buddy.version}</version></dependency>

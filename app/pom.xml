@@ -19,12 +19,15 @@
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-markers</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-data</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
+    <dependency><groupId>com.formdev</groupId><artifactId>flatlaf</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>jul-to-slf4j</artifactId></dependency>
     <dependency><groupId>ch.qos.logback</groupId><artifactId>logback-classic</artifactId></dependency>
     <dependency><groupId>org.indoorar</groupId><artifactId>indoorar-common</artifactId><type>test-jar</type><scope>test</scope></dependency>
     <!-- the module map, checked on the classes of every module (app's tests see them all) -->
     <dependency><groupId>com.tngtech.archunit</groupId><artifactId>archunit-junit5</artifactId><scope>test</scope></dependency>
+    <!-- GUI tests: a robot that clicks and types into the Swing panes under Xvfb -->
+    <dependency><groupId>org.assertj</groupId><artifactId>assertj-swing-junit</artifactId><scope>test</scope></dependency>
   </dependencies>
 
   <build>
