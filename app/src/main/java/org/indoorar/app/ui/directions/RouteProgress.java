@@ -11,10 +11,11 @@ import org.indoorar.data.route.Route;
  * distance walked and still to go, how far the user is off the line, the route's next point ahead
  * (what the 3D arrow points at) and the next turn. Pure and immutable.
  *
- * <p>The user is matched to the closest point of the polyline in plan (E, N), a segment on another
- * floor (more than {@link #FLOOR_GAP_M} away in height) counting its height difference too, so a
- * camera at eye height matches the corridor below it and not the stair's flight. Remaining =
- * route length - the length along the polyline up to the matched point.
+ * <p>The user is matched to the closest point of the polyline: the distance in plan (E, N) plus
+ * half the height difference ({@link #HEIGHT_WEIGHT}), so a camera at eye height matches the
+ * corridor under it (1.5 m below) rather than a landing of the floor above it (2.7 m above), and
+ * among points of one floor the plan distance decides. Remaining = route length - the length along
+ * the polyline up to the matched point.
  *
  * @param route the route
  * @param alongM metres along the polyline to the matched point
@@ -28,8 +29,8 @@ import org.indoorar.data.route.Route;
 public record RouteProgress(Route route, double alongM, double remainingM, double offRouteM, int segment, Vec3 next,
                             Turn turn, double turnInM) {
 
-    /** A height difference above this is another floor, counted in the match. */
-    public static final double FLOOR_GAP_M = 2.5;
+    /** How much a metre of height difference counts against a metre in plan when matching the user. */
+    public static final double HEIGHT_WEIGHT = 0.5;
     /** A change of direction in plan above this many degrees is a turn. */
     public static final double TURN_DEG = 30;
     /** Off the route by more than this, metres, the user has left it: time to route again. */
@@ -108,7 +109,7 @@ public record RouteProgress(Route route, double alongM, double remainingM, doubl
             double qy = a.y() + t * dy;
             double qz = a.z() + t * (b.z() - a.z());
             double planD = Math.hypot(user.x() - qx, user.y() - qy);
-            double score = planD + Math.max(0, Math.abs(user.z() - qz) - FLOOR_GAP_M);
+            double score = planD + HEIGHT_WEIGHT * Math.abs(user.z() - qz);
             // ties (a corner, a vertical stair segment) go to the later segment: the user is past it
             if (score <= bestScore + 1e-9) {
                 bestScore = score;

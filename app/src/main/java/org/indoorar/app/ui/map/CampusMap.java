@@ -29,7 +29,7 @@ import org.locationtech.jts.geom.Point;
  *
  * @param name the campus's name
  * @param scene the layers, without trail, user, scale bar or north arrow (the pane draws those)
- * @param labels each building's name and where to write it
+ * @param labels each named building's name and where to write it (unnamed ones have none)
  * @param floorPlanLayers how many of the layers are floor plans
  */
 public record CampusMap(String name, MapScene scene, List<Label> labels, int floorPlanLayers) {
@@ -74,13 +74,16 @@ public record CampusMap(String name, MapScene scene, List<Label> labels, int flo
         MapScene scene = new MapScene(s.layers(), List.of(), null, BACKGROUND, false, false);
         List<Label> labels = new ArrayList<>();
         for (Building b : site.buildings()) {
+            if (b.name().isBlank() || b.name().startsWith("Unnamed")) {
+                continue; // "Unnamed building (OpenStreetMap way 1038...)" says nothing on a map
+            }
             Geometry f = b.footprint();
             Point c = f.getCentroid();
             if (!f.covers(c)) {
                 c = f.getInteriorPoint();
             }
             Envelope e = f.getEnvelopeInternal();
-            labels.add(new Label(b.id(), b.name().isBlank() ? b.id() : b.name(), c.getX(), c.getY(),
+            labels.add(new Label(b.id(), b.name(), c.getX(), c.getY(),
                     Math.max(e.getWidth(), e.getHeight())));
         }
         int plans = (int) site.layers().stream().filter(l -> l.role() == Site.Role.FLOOR_PLAN).count();

@@ -11,13 +11,11 @@ import java.awt.Graphics;
 import java.awt.Graphics2D;
 import java.awt.Point;
 import java.awt.RenderingHints;
-import java.awt.Shape;
 import java.awt.event.ComponentAdapter;
 import java.awt.event.ComponentEvent;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.awt.event.MouseWheelEvent;
-import java.awt.font.GlyphVector;
 import java.awt.geom.AffineTransform;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
@@ -102,6 +100,8 @@ public final class MapPane extends JPanel {
     private final JButton clearTrail = new JButton("Clear trail");
     private final List<Consumer<Vec3>> clickListeners = new ArrayList<>();
     private final AtomicReference<double[]> pendingUser = new AtomicReference<>();
+    /** Every location given since the event thread last looked: the trail keeps them all. */
+    private final List<double[]> trailInbox = new ArrayList<>();
     private final ExecutorService renderer = Executors.newSingleThreadExecutor(r -> {
         Thread t = new Thread(r, "map-render");
         t.setDaemon(true);
@@ -204,12 +204,18 @@ public final class MapPane extends JPanel {
 
     /**
      * Where the user is (world metres, E N H) and which way they face (degrees clockwise from
-     * north; NaN when unknown). Any thread; only the newest location reaches the event thread.
+     * north; NaN when unknown). Any thread; the newest location is handed to the event thread
+     * (the ones before it that the event thread did not see still reach the trail).
      */
     public void setUser(Vec3 world, double headingDeg) {
         Objects.requireNonNull(world, "world");
         if (!world.isFinite()) {
             return;
+        }
+        synchronized (trailInbox) {
+            if (trailInbox.size() < TRAIL_MAX_POINTS) {
+                trailInbox.add(new double[] {world.x(), world.y()});
+            }
         }
         if (pendingUser.getAndSet(new double[] {world.x(), world.y(), world.z(), headingDeg}) == null) {
             EventQueue.invokeLater(() -> {
@@ -331,6 +337,9 @@ public final class MapPane extends JPanel {
     /** Forgets the trail. Event thread. */
     public void clearTrail() {
         EventThread.check();
+        synchronized (trailInbox) {
+            trailInbox.clear();
+        }
         trailRuns.clear();
         run = new double[0];
         runLen = 0;
@@ -388,6 +397,12 @@ public final class MapPane extends JPanel {
         return maxPaintNanos / 1e6;
     }
 
+    /** Starts {@link #maxPaintMillis} again (tests measure a stretch). Event thread. */
+    void resetPaintStats() {
+        EventThread.check();
+        maxPaintNanos = 0;
+    }
+
     /** The number of trail points kept. Event thread. */
     public int trailSize() {
         EventThread.check();
@@ -406,10 +421,16 @@ public final class MapPane extends JPanel {
     }
 
     private void userMoved(Vec3 u, double heading) {
-        Vec3 before = user;
         user = u;
         headingDeg = heading;
-        addTrail(before, u);
+        List<double[]> steps;
+        synchronized (trailInbox) {
+            steps = new ArrayList<>(trailInbox);
+            trailInbox.clear();
+        }
+        for (double[] s : steps) {
+            addTrail(s[0], s[1]);
+        }
         if (nav != null) {
             MapView old = nav.view();
             nav = nav.withUser(userLocation());
@@ -421,11 +442,11 @@ public final class MapPane extends JPanel {
         canvas.repaint();
     }
 
-    private void addTrail(Vec3 before, Vec3 u) {
-        if (before != null && runLen > 0) {
+    private void addTrail(double x, double y) {
+        if (runLen > 0) {
             double lx = run[runLen - 2];
             double ly = run[runLen - 1];
-            double d = Math.hypot(u.x() - lx, u.y() - ly);
+            double d = Math.hypot(x - lx, y - ly);
             if (d < TRAIL_STEP_M) {
                 return;
             }
@@ -438,8 +459,8 @@ public final class MapPane extends JPanel {
         if (runLen + 2 > run.length) {
             run = Arrays.copyOf(run, Math.max(64, run.length * 2));
         }
-        run[runLen++] = u.x();
-        run[runLen++] = u.y();
+        run[runLen++] = x;
+        run[runLen++] = y;
         trailPoints++;
         while (trailPoints > TRAIL_MAX_POINTS && !trailRuns.isEmpty()) {
             trailPoints -= trailRuns.remove(0).length / 2;
@@ -646,8 +667,19 @@ public final class MapPane extends JPanel {
                     if (base.view().equals(v)) {
                         g.drawImage(base.image(), 0, 0, null);
                     } else {
-                        g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
-                        g.drawImage(base.image(), between(base.view(), v), null);
+                        AffineTransform t = between(base.view(), v);
+                        if (Math.abs(t.getScaleX() - 1) < 1e-9 && Math.abs(t.getScaleY() - 1) < 1e-9
+                                && Math.abs(t.getShearX()) < 1e-9 && Math.abs(t.getShearY()) < 1e-9) {
+                            // a pan (a drag, or following a walk): a plain copy, a few milliseconds
+                            g.drawImage(base.image(), (int) Math.round(t.getTranslateX()),
+                                    (int) Math.round(t.getTranslateY()), null);
+                        } else {
+                            // a zoom or a turn until the new image comes: nearest neighbour is 5x
+                            // cheaper than bilinear and lasts a frame or two
+                            g.setRenderingHint(RenderingHints.KEY_INTERPOLATION,
+                                    RenderingHints.VALUE_INTERPOLATION_NEAREST_NEIGHBOR);
+                            g.drawImage(base.image(), t, null);
+                        }
                     }
                 } else {
                     requestBase();
@@ -728,14 +760,24 @@ public final class MapPane extends JPanel {
         return n.equals(l.id()) ? "" : n;
     }
 
+    /**
+     * Text with a white halo: the string drawn white at eight offsets, then dark on top. Glyphs come
+     * from Java2D's cache; stroking their outlines instead cost several milliseconds per label.
+     */
     private static void haloText(Graphics2D g, Font f, String s, double x, double y, Color fill) {
-        GlyphVector gv = f.createGlyphVector(g.getFontRenderContext(), s);
-        Shape outline = gv.getOutline((float) x, (float) y);
+        g.setFont(f);
+        float fx = (float) x;
+        float fy = (float) y;
         g.setColor(HALO);
-        g.setStroke(new BasicStroke(3f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
-        g.draw(outline);
+        for (int dx = -1; dx <= 1; dx++) {
+            for (int dy = -1; dy <= 1; dy++) {
+                if (dx != 0 || dy != 0) {
+                    g.drawString(s, fx + dx * 1.2f, fy + dy * 1.2f);
+                }
+            }
+        }
         g.setColor(fill);
-        g.fill(outline);
+        g.drawString(s, fx, fy);
     }
 
     private void drawRoute(Graphics2D g, MapView v) {
@@ -853,8 +895,8 @@ public final class MapPane extends JPanel {
     }
 
     private void drawNorthArrow(Graphics2D g, MapView v) {
-        double cx = v.width() - 28;
-        double cy = 28;
+        double cx = v.width() - 34;
+        double cy = 40;
         double a = Math.toRadians(-v.rotationDeg());
         double dx = Math.sin(a);
         double dy = -Math.cos(a);
@@ -876,11 +918,12 @@ public final class MapPane extends JPanel {
         g.fill(north);
         g.setColor(new Color(0x9E, 0x9E, 0x9E));
         g.fill(south);
-        g.setColor(new Color(0x33, 0x33, 0x33));
+        // "N" beside the needle's tip, outside the disc, wherever north points
         g.setFont(getFont().deriveFont(Font.BOLD, 10f));
         FontMetrics fm = g.getFontMetrics();
-        g.drawString("N", (float) (cx + dx * (len + 1) - fm.stringWidth("N") / 2.0 - dy * 0),
-                (float) (cy + dy * (len + 1) + (dy < 0 ? -2 : fm.getAscent())));
+        double lx = cx + dx * 27 - fm.stringWidth("N") / 2.0;
+        double ly = cy + dy * 27 + fm.getAscent() / 2.0 - 1;
+        haloText(g, g.getFont(), "N", lx, ly, new Color(0x33, 0x33, 0x33));
     }
 
     /** Bottom right: the floor and the pointer's world coordinates. */
