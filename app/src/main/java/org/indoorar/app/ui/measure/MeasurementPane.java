@@ -62,7 +62,10 @@ public final class MeasurementPane extends JPanel {
         measure.setName("measureToggle");
         measure.setToolTipText("Pick points in the view for measuring (each pick adds a point)");
         measure.setSelected(true);
-        measure.addActionListener(e -> pickingListeners.forEach(l -> l.accept(measure.isSelected())));
+        measure.addActionListener(e -> {
+            refresh();
+            pickingListeners.forEach(l -> l.accept(measure.isSelected()));
+        });
         copy.setName("copyMeasurements");
         copy.setToolTipText("Copy the points and results to the clipboard");
         copy.addActionListener(e -> copyToClipboard());
@@ -150,6 +153,7 @@ public final class MeasurementPane extends JPanel {
         EventThread.check();
         if (measure.isSelected() != on) {
             measure.setSelected(on);
+            refresh();
             pickingListeners.forEach(l -> l.accept(on));
         }
     }
@@ -210,7 +214,9 @@ public final class MeasurementPane extends JPanel {
         text.setText(measurements.report());
         text.setCaretPosition(0);
         int n = measurements.size();
-        summary.setText(n == 0 ? "No points" : n == 1 ? "1 point" : n + " points");
+        String count = n == 0 ? "No points" : n == 1 ? "1 point" : n + " points";
+        summary.setForeground(UIManager.getColor("Label.disabledForeground"));
+        summary.setText(measure.isSelected() ? count + "  \u00b7  click in the view to add one" : count);
         copy.setEnabled(n > 0);
         undo.setEnabled(n > 0);
         clear.setEnabled(n > 0);

@@ -156,6 +156,7 @@ public record Measurements(List<Point> points) {
             }
             sb.append('\n');
         }
+        sb.append('\n');
         int n = points.size();
         distanceAlong().ifPresent(d -> {
             sb.append(String.format(Locale.ROOT, "Distance %s: %.3f m", chain(1, n), d));
@@ -171,8 +172,9 @@ public record Measurements(List<Point> points) {
         }
         vector().ifPresent(v -> {
             double bearing = bearingDeg(v);
-            sb.append(String.format(Locale.ROOT, "Vector P%d->P%d: dE %+.3f  dN %+.3f  dH %+.3f m  |v| %.3f m, "
-                    + "horizontal %.3f m, bearing %s, slope %.2f deg\n", n - 1, n, v.x(), v.y(), v.z(), v.length(),
+            sb.append(String.format(Locale.ROOT, "Vector P%d->P%d: dE %+.3f  dN %+.3f  dH %+.3f m\n"
+                    + "    length %.3f m, horizontal %.3f m, bearing %s, slope %.2f deg\n", n - 1, n, v.x(), v.y(), v.z(),
+                    v.length(),
                     Math.hypot(v.x(), v.y()), Double.isNaN(bearing) ? "none (vertical)"
                             : String.format(Locale.ROOT, "%.2f deg", bearing), slopeDeg(v)));
         });

@@ -28,8 +28,8 @@ class MeasurementsTest {
         String r = m.report();
         assertThat(r).contains("Distance P1-P2-P3: 7.000 m (2 segments; straight P1-P3 5.000 m)")
                 .contains("Angle P1-P2-P3: 90.00 deg")
-                .contains("Vector P2->P3: dE +0.000  dN +4.000  dH +0.000 m  |v| 4.000 m")
-                .contains("bearing 0.00 deg")
+                .contains("Vector P2->P3: dE +0.000  dN +4.000  dH +0.000 m\n"
+                        + "    length 4.000 m, horizontal 4.000 m, bearing 0.00 deg, slope 0.00 deg")
                 .contains("P1  E 300000.000  N 5000000.000  H 50.000 m");
     }
 
@@ -54,7 +54,7 @@ class MeasurementsTest {
         assertThat(Measurements.bearingDeg(new Vec3(0, 0, 3))).isNaN();
         assertThat(Measurements.slopeDeg(new Vec3(1, 0, 1))).isCloseTo(45, within(1e-12));
         Measurements up = Measurements.empty().with(w(0, 0, 60), null).with(w(0, 0, 62.7), null);
-        assertThat(up.report()).contains("bearing none (vertical), slope 90.00 deg").contains("|v| 2.700 m");
+        assertThat(up.report()).contains("bearing none (vertical), slope 90.00 deg").contains("length 2.700 m, horizontal 0.000 m");
     }
 
     @Test
