@@ -19,7 +19,6 @@ import java.util.concurrent.Executor;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.Consumer;
 import javax.swing.BorderFactory;
-import javax.swing.DefaultListCellRenderer;
 import javax.swing.DefaultListModel;
 import javax.swing.JButton;
 import javax.swing.JLabel;
@@ -175,6 +174,9 @@ public final class DirectionsPane extends JPanel {
                 BorderFactory.createEmptyBorder(8, 2, 2, 2)));
         Font base = UIManager.getFont("Label.font") == null ? new Font(Font.SANS_SERIF, Font.PLAIN, 13)
                 : UIManager.getFont("Label.font");
+        for (JLabel l : new JLabel[] {destination, remaining, next, status}) {
+            l.putClientProperty("html.disable", Boolean.TRUE); // texts from the database, shown as written
+        }
         destination.setName("routeDestination");
         destination.setFont(base.deriveFont(Font.BOLD));
         remaining.setName("routeRemaining");
@@ -459,24 +461,38 @@ public final class DirectionsPane extends JPanel {
         return out;
     }
 
-    /** A destination: its name, and a small tag of its kind (exits in red). */
-    private static final class DestinationRenderer extends DefaultListCellRenderer {
-        @Override
-        public Component getListCellRendererComponent(JList<?> l, Object value, int index, boolean selected,
-                                                      boolean focus) {
-            super.getListCellRendererComponent(l, value, index, selected, focus);
-            if (value instanceof Destination d) {
-                boolean exit = "exit".equals(d.kind());
-                String colour = selected ? "" : exit ? "color='#B3261E'" : "color='#6B6B6B'";
-                setText("<html><b>" + esc(d.name()) + "</b>&nbsp;&nbsp;<font " + colour + " size='-1'>"
-                        + esc(exit ? "EXIT" : d.kind()) + "</font></html>");
-                setBorder(BorderFactory.createEmptyBorder(3, 6, 3, 6));
-            }
-            return this;
+    /**
+     * A destination: its name in bold and its kind in small type (exits in red). Plain labels, never
+     * Swing HTML: the names come from the database, and a name starting with "<html>" must show as
+     * it is written.
+     */
+    private static final class DestinationRenderer extends JPanel implements javax.swing.ListCellRenderer<Destination> {
+        private static final Color EXIT = new Color(0xB3, 0x26, 0x1E);
+        private final JLabel name = new JLabel();
+        private final JLabel kind = new JLabel();
+
+        DestinationRenderer() {
+            super(new java.awt.FlowLayout(java.awt.FlowLayout.LEFT, 8, 3));
+            name.putClientProperty("html.disable", Boolean.TRUE);
+            kind.putClientProperty("html.disable", Boolean.TRUE);
+            add(name);
+            add(kind);
         }
 
-        private static String esc(String s) {
-            return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
+        @Override
+        public Component getListCellRendererComponent(JList<? extends Destination> l, Destination d, int index,
+                                                      boolean selected, boolean focus) {
+            Font f = l.getFont();
+            name.setFont(f.deriveFont(Font.BOLD));
+            kind.setFont(f.deriveFont(f.getSize2D() - 1.5f));
+            boolean exit = "exit".equals(d.kind());
+            name.setText(d.name());
+            kind.setText(exit ? "EXIT" : d.kind());
+            setBackground(selected ? l.getSelectionBackground() : l.getBackground());
+            name.setForeground(selected ? l.getSelectionForeground() : l.getForeground());
+            kind.setForeground(selected ? l.getSelectionForeground() : exit ? EXIT
+                    : UIManager.getColor("Label.disabledForeground"));
+            return this;
         }
     }
 }
