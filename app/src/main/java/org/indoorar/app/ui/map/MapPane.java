@@ -128,6 +128,12 @@ public final class MapPane extends JPanel {
     private double[] pointer;
     private volatile long lastRenderNanos;
     private long maxPaintNanos;
+    /** The last {@link #STATS} paint and render times, nanoseconds (tests and docs read their medians). */
+    static final int STATS = 512;
+    private final long[] paintNanos = new long[STATS];
+    private int paints;
+    private final long[] renderNanos = new long[STATS];
+    private int renders;
 
     /** A view to draw the layers for. */
     private record Job(MapScene scene, MapView view) {
@@ -401,6 +407,33 @@ public final class MapPane extends JPanel {
     void resetPaintStats() {
         EventThread.check();
         maxPaintNanos = 0;
+        paints = 0;
+        synchronized (renderNanos) {
+            renders = 0;
+        }
+    }
+
+    /** Median of the paints since {@link #resetPaintStats} (at most the last {@link #STATS}), milliseconds. Event thread. */
+    double medianPaintMillis() {
+        EventThread.check();
+        return median(paintNanos, paints);
+    }
+
+    /** Median of the renders since {@link #resetPaintStats} (at most the last {@link #STATS}), milliseconds. Any thread. */
+    double medianRenderMillis() {
+        synchronized (renderNanos) {
+            return median(renderNanos, renders);
+        }
+    }
+
+    private static double median(long[] a, int count) {
+        int n = Math.min(count, a.length);
+        if (n == 0) {
+            return Double.NaN;
+        }
+        long[] c = Arrays.copyOf(a, n);
+        Arrays.sort(c);
+        return c[n / 2] / 1e6;
     }
 
     /** The number of trail points kept. Event thread. */
@@ -542,6 +575,9 @@ public final class MapPane extends JPanel {
                 continue;
             }
             lastRenderNanos = System.nanoTime() - t0;
+            synchronized (renderNanos) {
+                renderNanos[renders++ % STATS] = lastRenderNanos;
+            }
             Base b = new Base(j.scene(), j.view(), img);
             EventQueue.invokeLater(() -> {
                 Base old = base;
@@ -696,7 +732,9 @@ public final class MapPane extends JPanel {
                 drawCorner(g, v);
             } finally {
                 g.dispose();
-                maxPaintNanos = Math.max(maxPaintNanos, System.nanoTime() - t0);
+                long took = System.nanoTime() - t0;
+                maxPaintNanos = Math.max(maxPaintNanos, took);
+                paintNanos[paints++ % STATS] = took;
             }
         }
     }

@@ -297,13 +297,16 @@ class MapPaneTest {
         done.set(true);
         probe.join();
         double worstMs = worstNanos.get() / 1e6;
-        double renderMs = pane.lastRenderMillis();
-        double paintMs = Gui.on(pane::maxPaintMillis);
-        System.out.printf("map pane, 22,500 footprints at 900x720: render thread %.1f ms per view, event thread "
-                + "longest wait %.1f ms, longest paint %.1f ms, %d poses%n", renderMs, worstMs, paintMs, i);
+        double renderMs = pane.medianRenderMillis();
+        double paintMs = Gui.on(pane::medianPaintMillis);
+        double maxPaintMs = Gui.on(pane::maxPaintMillis);
+        System.out.printf(java.util.Locale.ROOT, "map pane, 22,500 footprints at 900x720: render thread median %.1f ms "
+                + "per view; event thread: paint median %.1f ms, longest %.1f ms, longest wait %.1f ms; %d poses; "
+                + "load average %.1f%n", renderMs, paintMs, maxPaintMs, worstMs, i,
+                java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage());
         // the layers are drawn off the event thread: a paint costs a fraction of drawing them (the
-        // event thread's longest wait is printed, not asserted: on two shared cores it measures the
-        // machine's load as much as the pane; docs/control-panes.md has the figures)
+        // longest times are printed, not asserted: on two shared cores they measure the machine's
+        // load as much as the pane; docs/control-panes.md has the figures)
         assertThat(paintMs).isLessThan(renderMs);
         assertThat(i).isGreaterThan(50);
     }
