@@ -206,7 +206,7 @@ public final class DirectionsPane extends JPanel {
         status("Reading destinations…");
         closestExit.setEnabled(false);
         go.setEnabled(false);
-        worker.execute(() -> {
+        submit(() -> {
             try {
                 List<Destination> d = db.destinations();
                 NavGraph g = db.navGraph();
@@ -309,7 +309,7 @@ public final class DirectionsPane extends JPanel {
         NavGraph g = graph;
         List<Destination> dests = all;
         status(why == null ? "Routing…" : "Routing again: " + why);
-        worker.execute(() -> {
+        submit(() -> {
             try {
                 Route r = name == null ? toClosestExit(g, dests, from) : toNamed(g, dests, from, name);
                 EventThread.run(() -> routed(gen, name, r));
@@ -322,6 +322,14 @@ public final class DirectionsPane extends JPanel {
                 });
             }
         });
+    }
+
+    private void submit(Runnable task) {
+        try {
+            worker.execute(task);
+        } catch (java.util.concurrent.RejectedExecutionException e) {
+            failed("Directions: the worker has stopped (the window is closing)");
+        }
     }
 
     static Route toClosestExit(NavGraph g, List<Destination> dests, Vec3 from) {

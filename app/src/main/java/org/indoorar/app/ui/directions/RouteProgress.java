@@ -126,7 +126,7 @@ public record RouteProgress(Route route, double alongM, double remainingM, doubl
         Turn turn = Turn.ARRIVE;
         double turnAt = total;
         for (int v = best + 1; v + 1 < p.size(); v++) {
-            Turn t = turnAt(p.get(v - 1), p.get(v), p.get(v + 1));
+            Turn t = turnAt(p, v);
             if (t != null) {
                 turn = t;
                 turnAt = cum[v];
@@ -136,21 +136,57 @@ public record RouteProgress(Route route, double alongM, double remainingM, doubl
         return new RouteProgress(route, along, remaining, bestPlan, best, next, turn, Math.max(0, turnAt - along));
     }
 
-    /** The turn at b coming from a and going to c, or null for straight on. */
+    /** Segments shorter than this in plan, metres, give no direction of their own (a join onto the graph). */
+    static final double MIN_LEG_M = 0.5;
+
+    /**
+     * The turn at vertex v, or null for straight on. Stairs are read from the segments on either
+     * side; a turn from the directions in plan to the nearest vertices at least {@link #MIN_LEG_M}
+     * behind and ahead, so that a few millimetres where the route joins the graph are no turn.
+     */
+    static Turn turnAt(List<Vec3> p, int v) {
+        Turn stairs = stairsAt(p.get(v - 1), p.get(v), p.get(v + 1));
+        if (stairs != null) {
+            return stairs;
+        }
+        int j = v - 1;
+        while (j > 0 && plan(p.get(j), p.get(v)) < MIN_LEG_M) {
+            j--;
+        }
+        int k = v + 1;
+        while (k + 1 < p.size() && plan(p.get(k), p.get(v)) < MIN_LEG_M) {
+            k++;
+        }
+        if (plan(p.get(j), p.get(v)) < MIN_LEG_M || plan(p.get(v), p.get(k)) < MIN_LEG_M) {
+            return null; // no direction behind (the route's start) or ahead (its end) to turn between
+        }
+        return turnAt(p.get(j), p.get(v), p.get(k));
+    }
+
+    private static Turn stairsAt(Vec3 a, Vec3 b, Vec3 c) {
+        Vec3 in = b.minus(a);
+        Vec3 out = c.minus(b);
+        double outPlan = Math.hypot(out.x(), out.y());
+        double inPlan = Math.hypot(in.x(), in.y());
+        if (out.length() < 1e-6 || in.length() < 1e-6) {
+            return null;
+        }
+        double slopeOut = Math.toDegrees(Math.atan2(out.z(), outPlan));
+        double slopeIn = Math.toDegrees(Math.atan2(in.z(), inPlan));
+        // a flight starts: the next segment climbs or falls steeply (> 20 degrees), the last did not
+        // (the route's first segment, down from eye height to the path, is no stair: it is vertical)
+        if (Math.abs(slopeOut) > 20 && Math.abs(slopeIn) <= 20 && outPlan > 1e-6) {
+            return slopeOut > 0 ? Turn.STAIRS_UP : Turn.STAIRS_DOWN;
+        }
+        return null;
+    }
+
+    /** The turn at b coming from a and going to c in plan, or null for straight on. */
     static Turn turnAt(Vec3 a, Vec3 b, Vec3 c) {
         Vec3 in = b.minus(a);
         Vec3 out = c.minus(b);
         double outPlan = Math.hypot(out.x(), out.y());
         double inPlan = Math.hypot(in.x(), in.y());
-        if (out.length() < 1e-6) {
-            return null;
-        }
-        // a stair: the next segment climbs or falls steeply (> 20 degrees), and the last did not
-        double slopeOut = Math.toDegrees(Math.atan2(out.z(), outPlan));
-        double slopeIn = Math.toDegrees(Math.atan2(in.z(), inPlan));
-        if (Math.abs(slopeOut) > 20 && Math.abs(slopeIn) <= 20) {
-            return slopeOut > 0 ? Turn.STAIRS_UP : Turn.STAIRS_DOWN;
-        }
         if (inPlan < 1e-6 || outPlan < 1e-6) {
             return null;
         }

@@ -550,7 +550,11 @@ public final class MapPane extends JPanel {
         }
         wanted.set(j);
         if (rendering.compareAndSet(false, true)) {
-            renderer.execute(this::renderLoop);
+            try {
+                renderer.execute(this::renderLoop);
+            } catch (java.util.concurrent.RejectedExecutionException e) {
+                rendering.set(false); // disposed: the pane keeps its last image
+            }
         }
     }
 
@@ -759,6 +763,10 @@ public final class MapPane extends JPanel {
         FontMetrics idFm = g.getFontMetrics(idFont);
         FontMetrics nameFm = g.getFontMetrics(nameFont);
         List<Rectangle2D> placed = new ArrayList<>();
+        // the scale bar, the north arrow and the corner's text keep their places
+        placed.add(new Rectangle2D.Double(0, v.height() - 44, 190, 44));
+        placed.add(new Rectangle2D.Double(v.width() - 72, 0, 72, 80));
+        placed.add(new Rectangle2D.Double(v.width() - 300, v.height() - 30, 300, 30));
         // the biggest buildings first: their names win where labels would overlap
         List<CampusMap.Label> order = new ArrayList<>(map.labels());
         order.sort((a, b) -> Double.compare(b.sizeM(), a.sizeM()));
@@ -776,7 +784,7 @@ public final class MapPane extends JPanel {
             double h = idFm.getAscent() + (withName ? nameFm.getHeight() : 0);
             double w = Math.max(idW, withName ? nameW : 0);
             Rectangle2D r = new Rectangle2D.Double(p.x - w / 2 - 2, p.y - h / 2 - 2, w + 4, h + 4);
-            if (placed.stream().anyMatch(r::intersects)) {
+            if (r.getMinX() < 0 || r.getMaxX() > v.width() || placed.stream().anyMatch(r::intersects)) {
                 continue;
             }
             placed.add(r);

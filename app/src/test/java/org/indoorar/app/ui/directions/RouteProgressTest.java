@@ -92,6 +92,15 @@ class RouteProgressTest {
     }
 
     @Test
+    void aFewMillimetresWhereTheRouteJoinsTheGraphAreNoTurn() {
+        // down from eye height, a millimetre north to the node, then east along the corridor
+        Route r = route(w(0, 0, 65.3), w(0, 0, 63.8), w(0, 0.001, 63.8), w(10, 0.001, 63.8), w(10, 8, 63.8));
+        RouteProgress p = RouteProgress.along(r, w(0, 0, 65.3));
+        assertThat(p.turn()).isEqualTo(Turn.LEFT);
+        assertThat(p.turnInM()).isCloseTo(1.5 + 0.001 + 10, within(1e-6));
+    }
+
+    @Test
     void farFromTheLineIsOffTheRoute() {
         Route r = route(w(0, 0, 0), w(20, 0, 0));
         assertThat(RouteProgress.along(r, w(10, 6, 0)).offRoute()).isTrue();
