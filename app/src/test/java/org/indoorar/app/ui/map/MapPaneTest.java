@@ -246,7 +246,7 @@ class MapPaneTest {
     }
 
     @Test
-    void theEventThreadIsNeverHeldUpByASlowMap() throws Exception {
+    void theLayersAreDrawnOffTheEventThread() throws Exception {
         // a city of 22,500 footprints in view: the layers take a hundred milliseconds and more to draw
         GeometryFactory gf = new GeometryFactory();
         List<Geometry> blocks = new ArrayList<>();
