@@ -90,7 +90,7 @@ public final class MapPane extends JPanel {
     static final Color LABEL = new Color(0x3A, 0x2E, 0x24);
     static final Color HALO = new Color(255, 255, 255, 230);
 
-    private final Canvas canvas = new Canvas();
+    private final MapCanvas canvas = new MapCanvas();
     private final JButton fit = new JButton("Fit");
     private final JButton zoomIn = new JButton("+");
     private final JButton zoomOut = new JButton("\u2212");
@@ -516,6 +516,17 @@ public final class MapPane extends JPanel {
         viewChanged();
     }
 
+    /** Moves the content by a share of the view's size (a key press); following stops. */
+    private void panBy(double shareX, double shareY) {
+        if (nav == null) {
+            return;
+        }
+        centralPoints = false;
+        nav = nav.dragged(shareX * nav.view().width(), shareY * nav.view().height());
+        syncToolbar();
+        viewChanged();
+    }
+
     private static double clampZoom(MapView v, double factor) {
         double mpp = v.metresPerPixel() / factor;
         double clamped = Math.max(MIN_MPP, Math.min(MAX_MPP, mpp));
@@ -597,14 +608,15 @@ public final class MapPane extends JPanel {
     // ------------------------------------------------------------------ painting (event thread)
 
     /** The map's surface: the layers' image, then the overlays; mouse handling. */
-    final class Canvas extends JComponent {
+    final class MapCanvas extends JComponent {
         private Point press;
         private Point last;
         private boolean dragging;
 
-        Canvas() {
+        MapCanvas() {
             setOpaque(true);
             setFocusable(true);
+            keys();
             MouseAdapter mouse = new MouseAdapter() {
                 @Override
                 public void mousePressed(MouseEvent e) {
@@ -683,6 +695,28 @@ public final class MapPane extends JPanel {
                         nav = nav.resized(getWidth(), getHeight());
                         viewChanged();
                     }
+                }
+            });
+        }
+
+        /** Arrow keys pan by a tenth of the view, + and - zoom, Home fits the campus (the canvas has the focus). */
+        private void keys() {
+            bind("LEFT", "panLeft", () -> panBy(0.1, 0));
+            bind("RIGHT", "panRight", () -> panBy(-0.1, 0));
+            bind("UP", "panUp", () -> panBy(0, 0.1));
+            bind("DOWN", "panDown", () -> panBy(0, -0.1));
+            bind("typed +", "zoomIn", () -> zoomBy(1.5));
+            bind("EQUALS", "zoomIn", () -> zoomBy(1.5));
+            bind("typed -", "zoomOut", () -> zoomBy(1 / 1.5));
+            bind("HOME", "fit", MapPane.this::fitCampus);
+        }
+
+        private void bind(String key, String name, Runnable action) {
+            getInputMap(WHEN_FOCUSED).put(javax.swing.KeyStroke.getKeyStroke(key), name);
+            getActionMap().put(name, new javax.swing.AbstractAction() {
+                @Override
+                public void actionPerformed(java.awt.event.ActionEvent e) {
+                    action.run();
                 }
             });
         }

@@ -191,6 +191,23 @@ class DirectionsPaneTest {
     }
 
     @Test
+    void anEmptyDatabaseSaysWhatIsMissing() throws Exception {
+        try (FacilityDatabase empty = FacilityDatabase.open(FacilityDatabase.fileUrl(tmp.resolve("empty")))) {
+            DirectionsPane p = Gui.on(() -> new DirectionsPane(empty, worker));
+            Gui.await(() -> ((JLabel) org.indoorar.app.ui.map.MapPaneLookup.find(p, "routeStatus")).getText()
+                    .contains("no destinations"), 10_000, "the empty list");
+            assertThat(Gui.on(p::shownDestinations)).isEmpty();
+            p.setUserPosition(corridorPoint());
+            Gui.flush();
+            Gui.run(p::closestExit);
+            Gui.flush();
+            worker.submit(() -> { }).get();
+            Gui.flush();
+            assertThat(Gui.on(p::route)).isEmpty();
+        }
+    }
+
+    @Test
     void screenshot() throws Exception {
         pane.setUserPosition(corridorPoint());
         Gui.flush();

@@ -139,6 +139,29 @@ class MapPaneTest {
     }
 
     @Test
+    void theArrowKeysPanAndPlusZooms() throws Exception {
+        Robot robot = new Robot();
+        robot.setAutoDelay(20);
+        click(robot, new Point(100, 100)); // the canvas takes the focus
+        Gui.await(() -> pane.canvas().isFocusOwner(), 3000, "the focus");
+        MapView before = Gui.on(pane::view);
+        robot.keyPress(java.awt.event.KeyEvent.VK_RIGHT);
+        robot.keyRelease(java.awt.event.KeyEvent.VK_RIGHT);
+        robot.waitForIdle();
+        Gui.await(() -> !pane.view().equals(before), 3000, "the pan");
+        MapView after = Gui.on(pane::view);
+        // the content moves left: the view's centre goes east by a tenth of its width
+        assertThat(after.centreX() - before.centreX()).isCloseTo(0.1 * before.width() * before.metresPerPixel(),
+                within(1e-6));
+        assertThat(after.centreY()).isCloseTo(before.centreY(), within(1e-6));
+        robot.keyPress(java.awt.event.KeyEvent.VK_EQUALS);
+        robot.keyRelease(java.awt.event.KeyEvent.VK_EQUALS);
+        robot.waitForIdle();
+        Gui.await(() -> pane.view().metresPerPixel() < after.metresPerPixel(), 3000, "the zoom");
+        assertThat(Gui.on(() -> pane.view().metresPerPixel())).isCloseTo(after.metresPerPixel() / 1.5, within(1e-9));
+    }
+
+    @Test
     void followKeepsTheUserAtTheCentreAndADragStopsIt() throws Exception {
         CampusMap.Label ev = label("EV");
         Gui.run(() -> pane.setFollow(true));
