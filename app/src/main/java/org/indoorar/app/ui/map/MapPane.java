@@ -88,6 +88,8 @@ public final class MapPane extends JPanel {
     static final Color ROUTE = new Color(0x00, 0x9E, 0x60);
     static final Color ROUTE_CASING = new Color(0x0B, 0x3D, 0x2A);
     static final Color LABEL = new Color(0x3A, 0x2E, 0x24);
+    /** Other users' colour: orange, apart from the user's blue, the trail's red and the route's green. */
+    static final Color OTHER = new Color(0xE0, 0x7B, 0x00);
     static final Color HALO = new Color(255, 255, 255, 230);
 
     private final MapCanvas canvas = new MapCanvas();
@@ -123,6 +125,7 @@ public final class MapPane extends JPanel {
     private int runLen;
     private int trailPoints;
     private List<Vec3> route = List.of();
+    private List<OtherUser> others = List.of();
     private double floorElevation;
     private String floorName;
     private double[] pointer;
@@ -237,6 +240,14 @@ public final class MapPane extends JPanel {
     public void setRoute(List<Vec3> points) {
         EventThread.check();
         route = points == null ? List.of() : List.copyOf(points);
+        canvas.repaint();
+    }
+
+    /** The other users to show (orange, with their names), replacing those shown; null or empty for none. Event thread. */
+    public void setOthers(List<OtherUser> users) {
+        EventThread.check();
+        others = users == null ? List.of()
+                : users.stream().filter(u -> u.world().isFinite()).toList();
         canvas.repaint();
     }
 
@@ -764,6 +775,7 @@ public final class MapPane extends JPanel {
                 drawLabels(g, v);
                 drawRoute(g, v);
                 drawTrail(g, v);
+                drawOthers(g, v);
                 drawUser(g, v);
                 drawScaleBar(g, v);
                 drawNorthArrow(g, v);
@@ -815,12 +827,15 @@ public final class MapPane extends JPanel {
             int idW = idFm.stringWidth(id);
             int nameW = nameFm.stringWidth(name);
             boolean withName = !name.isEmpty() && nameW <= sizePx * 0.9;
-            double h = idFm.getAscent() + (withName ? nameFm.getHeight() : 0);
-            double w = Math.max(idW, withName ? nameW : 0);
-            Rectangle2D r = new Rectangle2D.Double(p.x - w / 2 - 2, p.y - h / 2 - 2, w + 4, h + 4);
-            if (r.getMinX() < 0 || r.getMaxX() > v.width() || placed.stream().anyMatch(r::intersects)) {
+            Rectangle2D r = labelBox(p, idFm, nameFm, idW, withName ? nameW : -1);
+            if (withName && !fits(r, v, placed)) {
+                withName = false; // the id alone may still fit
+                r = labelBox(p, idFm, nameFm, idW, -1);
+            }
+            if (!fits(r, v, placed)) {
                 continue;
             }
+            double h = r.getHeight() - 4;
             placed.add(r);
             double y = p.y - h / 2 + idFm.getAscent();
             haloText(g, idFont, id, p.x - idW / 2.0, y, LABEL);
@@ -828,6 +843,16 @@ public final class MapPane extends JPanel {
                 haloText(g, nameFont, name, p.x - nameW / 2.0, y + nameFm.getHeight(), LABEL);
             }
         }
+    }
+
+    private static Rectangle2D labelBox(Point2D.Double p, FontMetrics idFm, FontMetrics nameFm, int idW, int nameW) {
+        double h = idFm.getAscent() + (nameW >= 0 ? nameFm.getHeight() : 0);
+        double w = Math.max(idW, nameW);
+        return new Rectangle2D.Double(p.x - w / 2 - 2, p.y - h / 2 - 2, w + 4, h + 4);
+    }
+
+    private static boolean fits(Rectangle2D r, MapView v, List<Rectangle2D> placed) {
+        return r.getMinX() >= 0 && r.getMaxX() <= v.width() && placed.stream().noneMatch(r::intersects);
     }
 
     /** "EV - Engineering, Computer ..." -> "Engineering, Computer ..." (the id is written above it). */
@@ -912,6 +937,30 @@ public final class MapPane extends JPanel {
             }
         }
         g.draw(path);
+    }
+
+    /** Other users: an orange dot (with a short heading tick when known) and the name beside it. */
+    private void drawOthers(Graphics2D g, MapView v) {
+        Font f = getFont().deriveFont(Font.BOLD, 11f);
+        for (OtherUser o : others) {
+            Point2D.Double p = v.toScreen(o.world().x(), o.world().y());
+            if (p.x < -50 || p.y < -50 || p.x > v.width() + 50 || p.y > v.height() + 50) {
+                continue;
+            }
+            if (Double.isFinite(o.headingDeg())) {
+                double a = Math.toRadians(o.headingDeg() - v.rotationDeg());
+                g.setColor(OTHER);
+                g.setStroke(new BasicStroke(3f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+                g.draw(new Line2D.Double(p.x, p.y, p.x + 15 * Math.sin(a), p.y - 15 * Math.cos(a)));
+            }
+            Ellipse2D.Double dot = new Ellipse2D.Double(p.x - 6, p.y - 6, 12, 12);
+            g.setColor(OTHER);
+            g.fill(dot);
+            g.setColor(Color.WHITE);
+            g.setStroke(new BasicStroke(2f));
+            g.draw(dot);
+            haloText(g, f, o.name(), p.x + 10, p.y + 4, new Color(0x8A, 0x4B, 0x00));
+        }
     }
 
     /** The user: a blue dot in a white ring and, with a heading, an arrow along it (turned with the view). */

@@ -242,6 +242,30 @@ class MapPaneTest {
     }
 
     @Test
+    void otherUsersAreDrawnWhereTheyAreWithTheirNames() throws Exception {
+        CampusMap.Label ev = label("EV");
+        Vec3 at = new Vec3(ev.x() + 12, ev.y() - 7, 65.3);
+        Gui.run(() -> pane.setOthers(List.of(new OtherUser("Dana", at, 90),
+                new OtherUser("Lost", new Vec3(Double.NaN, 0, 0), 0))));
+        awaitRendered();
+        Point2D.Double p = Gui.on(() -> pane.toScreen(at));
+        BufferedImage img = Gui.paint(pane.canvas());
+        assertThat(new Color(img.getRGB((int) Math.round(p.x), (int) Math.round(p.y)))).isEqualTo(MapPane.OTHER);
+        // the name is written to the right of the dot: dark pixels there, none before
+        boolean text = false;
+        for (int x = (int) p.x + 10; x < p.x + 40; x++) {
+            for (int y = (int) p.y - 6; y < p.y + 6; y++) {
+                Color c = new Color(img.getRGB(x, y));
+                text |= c.getRed() < 0xA0 && c.getGreen() < 0x70;
+            }
+        }
+        assertThat(text).isTrue();
+        Gui.run(() -> pane.setOthers(null));
+        BufferedImage none = Gui.paint(pane.canvas());
+        assertThat(new Color(none.getRGB((int) Math.round(p.x), (int) Math.round(p.y)))).isNotEqualTo(MapPane.OTHER);
+    }
+
+    @Test
     void aFloorPlanLayerIsDrawnOverTheBuildings() throws Exception {
         CampusMap.Label ev = label("EV");
         GeometryFactory gf = new GeometryFactory();
@@ -352,9 +376,11 @@ class MapPaneTest {
                 nodes.get("EV5-N-C01"), nodes.get("EV5-N-EXIT-S"));
         Vec3 dir = at.minus(from).normalized();
         double heading = Math.toDegrees(Math.atan2(dir.x(), dir.y()));
+        Vec3 colleague = nodes.get("EV5-N-C11");
         Gui.run(() -> {
             pane.setFloor("EV fifth floor, 63.8 m", 63.8);
             pane.setRoute(route);
+            pane.setOthers(List.of(new OtherUser("Dana", new Vec3(colleague.x(), colleague.y(), 65.3), 236)));
         });
         double len = at.distance(from);
         for (double s = 0; s <= len; s += 0.3) {
