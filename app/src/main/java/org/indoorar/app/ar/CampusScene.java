@@ -521,6 +521,15 @@ public final class CampusScene {
         }
         transparency = t;
         graph.setStyle(Branch.MODEL, graph.style(Branch.MODEL).withTransparency(t));
+        if (t > 0 && t < 1) {
+            // Blended surfaces that write depth: only the nearest wall shows through the video, not
+            // every wall behind it stacked up (the styler's materials are its own copies).
+            graph.model().depthFirstTraversal(s -> {
+                if (s instanceof Geometry g && g.getMaterial() != null) {
+                    g.getMaterial().getAdditionalRenderState().setDepthWrite(true);
+                }
+            });
+        }
     }
 
     /** True when the augmentation is drawn on top of the model (AR). */

@@ -42,6 +42,7 @@ import picocli.CommandLine.ScopeType;
                 org.indoorar.app.cli.video.SynthVideoCommand.class,
                 org.indoorar.app.cli.video.RenderVideoCommand.class,
                 org.indoorar.app.cli.track.TrackCommand.class,
+                org.indoorar.app.cli.ar.ArCommand.class,
                 org.indoorar.app.cli.render.RenderCommand.class,
                 org.indoorar.app.cli.db.DbCommand.class,
                 org.indoorar.app.cli.db.ElementCommand.class,
