@@ -24,8 +24,10 @@ import org.indoorar.tracking.engine.TrackingState;
  * ({@code heldPose}, T_WC) and the camera intrinsics (field of view and principal point, through
  * {@link CameraConversion}), and keeps the last pose while the markers are lost.
  *
- * <p>Enabled, it puts the campus scene's augmentation on top of the model; disabled, it gives the
- * scene back as it found it and hides the video. The camera stays where the last frame put it.
+ * <p>Enabled, it puts the campus scene's augmentation on top of the model and draws the model flat
+ * (unlit: {@link CampusScene#setModelLit}, ten times cheaper on a software renderer, and a see-through
+ * ghost over video needs no shading); disabled, it gives the scene back as it found it and hides the
+ * video. The camera stays where the last frame put it.
  *
  * <p>Threading: {@link #submit} and {@link #stats} from any thread; the rest is jME's (render thread).
  */
@@ -55,7 +57,10 @@ public final class ArView extends BaseAppState {
     private final double[] latencies = new double[WINDOW];
     private final long[] shownAt = new long[WINDOW];
     private double renderMsSum;
+    private double[] all;
+    private int allCount;
     private boolean wasOnTop;
+    private boolean wasLit;
 
     /**
      * @param scene      the campus scene drawn over the video (attached by the caller)
@@ -90,6 +95,20 @@ public final class ArView extends BaseAppState {
         return video;
     }
 
+    /**
+     * Keeps the latency of every frame shown from now on, not only of the last ones (for benchmarks;
+     * render thread, or before attaching).
+     */
+    public void keepAllLatencies() {
+        all = new double[1024];
+        allCount = 0;
+    }
+
+    /** The latencies kept since {@link #keepAllLatencies}, milliseconds, in the order shown (render thread). */
+    public double[] allLatenciesMs() {
+        return all == null ? new double[0] : Arrays.copyOf(all, allCount);
+    }
+
     /** Mean milliseconds from taking a frame to the end of its render, over the frames shown (render thread). */
     public double meanRenderMs() {
         return shown == 0 ? Double.NaN : renderMsSum / shown;
@@ -119,13 +138,16 @@ public final class ArView extends BaseAppState {
     @Override
     protected void onEnable() {
         wasOnTop = scene.augmentationOnTop();
+        wasLit = scene.modelLit();
         scene.setAugmentationOnTop(true);
+        scene.setModelLit(false);
         video.setEnabled(true);
     }
 
     @Override
     protected void onDisable() {
         scene.setAugmentationOnTop(wasOnTop);
+        scene.setModelLit(wasLit);
         video.setEnabled(false);
     }
 
@@ -174,6 +196,12 @@ public final class ArView extends BaseAppState {
         long now = System.nanoTime();
         int i = (int) (shown % WINDOW);
         latencies[i] = (now - f.captureNanos()) / 1e6;
+        if (all != null) {
+            if (allCount == all.length) {
+                all = Arrays.copyOf(all, all.length * 2);
+            }
+            all[allCount++] = latencies[i];
+        }
         shownAt[i] = now;
         shown++;
         renderMsSum += (now - updateNanos) / 1e6;

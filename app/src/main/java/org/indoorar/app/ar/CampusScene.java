@@ -5,6 +5,7 @@ import com.jme3.asset.AssetManager;
 import com.jme3.bounding.BoundingBox;
 import com.jme3.bounding.BoundingVolume;
 import com.jme3.material.Material;
+import com.jme3.material.TechniqueDef;
 import com.jme3.material.RenderState.BlendMode;
 import com.jme3.material.RenderState.FaceCullMode;
 import com.jme3.math.ColorRGBA;
@@ -256,6 +257,10 @@ public final class CampusScene {
             throw new IllegalStateException("the campus scene is attached already");
         }
         app = Objects.requireNonNull(application, "application");
+        // One pass for all of the scene's lights (an ambient, a sun and a fill) instead of one pass each:
+        // a third of the drawing on a software renderer, and a transparent model blended once, not thrice.
+        app.getRenderManager().setPreferredLightMode(TechniqueDef.LightMode.SinglePass);
+        app.getRenderManager().setSinglePassLightBatchSize(4);
         Camera cam = app.getCamera();
         float minPx = CaptionControl.thesisMinimumPixels(cam.getHeight());
         buildCaptions(cam, minPx);
@@ -520,8 +525,32 @@ public final class CampusScene {
             return;
         }
         transparency = t;
-        graph.setStyle(Branch.MODEL, graph.style(Branch.MODEL).withTransparency(t));
-        if (t > 0 && t < 1) {
+        restyleModel();
+    }
+
+    /** True when the model is drawn lit (its materials under the scene's lights), false when flat. */
+    public boolean modelLit() {
+        return graph.style(Branch.MODEL).lit();
+    }
+
+    /**
+     * Draws the model lit (as authored, under the scene's lights and its own) or flat (unlit base
+     * colours and textures). Flat is about ten times cheaper on a software renderer (Mesa llvmpipe:
+     * the sample floor at 640x480 lit about 5 frames a second on a loaded 2-core machine, flat over
+     * 50), and over video, where the model is a see-through ghost, shading adds little: AR mode
+     * draws it flat.
+     */
+    public void setModelLit(boolean lit) {
+        if (lit == modelLit()) {
+            return;
+        }
+        graph.setStyle(Branch.MODEL, graph.style(Branch.MODEL).withLit(lit));
+        restyleModel();
+    }
+
+    private void restyleModel() {
+        graph.setStyle(Branch.MODEL, graph.style(Branch.MODEL).withTransparency(transparency));
+        if (transparency > 0 && transparency < 1) {
             // Blended surfaces that write depth: only the nearest wall shows through the video, not
             // every wall behind it stacked up (the styler's materials are its own copies).
             graph.model().depthFirstTraversal(s -> {

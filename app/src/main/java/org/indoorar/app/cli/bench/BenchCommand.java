@@ -10,6 +10,7 @@ import picocli.CommandLine.Command;
                 TrackingBenchCommand.class,
                 org.indoorar.app.cli.scene.BenchSceneCommand.class,
                 org.indoorar.app.cli.db.DbBenchCommand.class,
+                ArBenchCommand.class,
         })
 public final class BenchCommand {
 }
