@@ -108,6 +108,26 @@ class ArViewDropTest {
     }
 
     @Test
+    void enabledItPutsTheAugmentationOnTopAndTheModelFlatAndGivesThemBack() {
+        r.run(() -> {
+            scene.setAugmentationOnTop(false);
+            scene.setModelLit(true);
+        });
+        ArView view = new ArView(scene, k);
+        r.attach(view);
+        r.capture();
+        assertThat(r.call(() -> scene.augmentationOnTop())).isTrue();
+        assertThat(r.call(() -> scene.view().augmentationOnTop())).isTrue();
+        assertThat(r.call(() -> scene.modelLit())).isFalse();
+        assertThat(r.call(() -> view.video().isEnabled())).isTrue();
+        r.run(() -> r.app().getStateManager().detach(view));
+        r.capture();
+        assertThat(r.call(() -> scene.augmentationOnTop())).isFalse();
+        assertThat(r.call(() -> scene.view().augmentationOnTop())).isFalse();
+        assertThat(r.call(() -> scene.modelLit())).isTrue();
+    }
+
+    @Test
     void aFasterSubmitterThanTheRendererDropsFramesAndEveryFrameIsShownOrDropped() throws Exception {
         ArView view = new ArView(scene, k);
         r.attach(view);

@@ -71,7 +71,8 @@ public final class ArBenchCommand implements Callable<Integer>, OpenGlCommand {
     Long frames;
 
     @Option(names = "--render-fps", paramLabel = "F", defaultValue = "30",
-            description = "Cap of the renderer's frame rate (0: none; default ${DEFAULT-VALUE}, the walk's own: drawing faster draws the same video frame again, on the cores the tracker needs).")
+            description = "Cap of the renderer's frame rate (0: none; default ${DEFAULT-VALUE}, the walk's own: "
+                    + "drawing faster draws the same video frame again, on the cores the tracker needs).")
     int renderFps;
 
     @Option(names = "--transparency", paramLabel = "T", defaultValue = "0.5",
