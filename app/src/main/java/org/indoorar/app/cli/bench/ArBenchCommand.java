@@ -40,8 +40,10 @@ import picocli.CommandLine.Spec;
  * the newest (dropping the others): the same {@link ArSession} and {@link ArView} as the window.
  */
 @Command(name = "ar", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Time the AR loop on a campus's recorded walk: frames a second, latency from capture to "
-                + "display, the share of each stage, the frames dropped.",
+        description = {"Time the AR loop on a campus's recorded walk: frames a second, latency, stages, drops.",
+                "",
+                "Prints the frames shown a second, the latency from capture to display (median and 95th "
+                        + "percentile), the share of each stage and the frames dropped.",
                 "",
                 "The walk plays at its own frame rate, as a camera would deliver it: the video is decoded, the "
                         + "markers tracked, the frame copied for the display, and the scene (video behind, the "
