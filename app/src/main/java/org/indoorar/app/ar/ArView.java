@@ -153,18 +153,19 @@ public final class ArView extends BaseAppState {
 
     @Override
     public void update(float tpf) {
+        Camera cam = getApplication().getCamera();
         ArFrame f = pending.getAndSet(null);
         if (f == null) {
+            if (applied != null) {
+                // every frame: a window's resize gives the camera a symmetric frustum of the new aspect
+                applyFrustum(cam, applied);
+            }
             return;
         }
         updateNanos = System.nanoTime();
         video.submit(f.video()); // uploaded by the video state's update, after this one
-        CameraIntrinsics k = intrinsicsFor(f.video().width(), f.video().height());
-        Camera cam = getApplication().getCamera();
-        if (k != applied) {
-            CameraConversion.applyIntrinsics(cam, k.fx(), k.fy(), k.cx(), k.cy(), k.width(), k.height(), NEAR, FAR);
-            applied = k;
-        }
+        applied = intrinsicsFor(f.video().width(), f.video().height());
+        applyFrustum(cam, applied);
         Pose p = f.result().heldPose();
         if (p != null) {
             pose = p;
@@ -173,6 +174,10 @@ public final class ArView extends BaseAppState {
             CameraConversion.applyPose(cam, scene.site(), pose);
         }
         showing = f;
+    }
+
+    private static void applyFrustum(Camera cam, CameraIntrinsics k) {
+        CameraConversion.applyIntrinsics(cam, k.fx(), k.fy(), k.cx(), k.cy(), k.width(), k.height(), NEAR, FAR);
     }
 
     private CameraIntrinsics intrinsicsFor(int w, int h) {

@@ -108,6 +108,32 @@ class ArViewDropTest {
     }
 
     @Test
+    void theFrustumIsTheIntrinsicsOneAgainAfterTheViewportIsResized() {
+        ArView view = new ArView(scene, new CameraIntrinsics(W, H, 150, 150, 70.0, 50.0, new double[0]));
+        r.attach(view);
+        view.submit(frame(0, TrackingState.TRACKING, poseAt(0)));
+        r.capture();
+        r.capture();
+        float[] before = r.call(() -> frustum(r.app().getCamera()));
+        // off-centre principal point: an asymmetric frustum
+        assertThat(-before[0]).isNotCloseTo(before[1], org.assertj.core.data.Offset.offset(1e-4f));
+        // what a window's reshape does to it: jME's resize sets a symmetric frustum of the new aspect
+        float[] resized = r.call(() -> {
+            r.app().getCamera().setFrustumPerspective(45, 16f / 9, 1, 1000);
+            return frustum(r.app().getCamera());
+        });
+        assertThat(resized).isNotEqualTo(before);
+        r.capture();
+        r.capture();
+        assertThat(r.call(() -> frustum(r.app().getCamera()))).isEqualTo(before);
+        r.run(() -> r.app().getStateManager().detach(view));
+    }
+
+    private static float[] frustum(com.jme3.renderer.Camera c) {
+        return new float[] {c.getFrustumLeft(), c.getFrustumRight(), c.getFrustumBottom(), c.getFrustumTop()};
+    }
+
+    @Test
     void enabledItPutsTheAugmentationOnTopAndTheModelFlatAndGivesThemBack() {
         r.run(() -> {
             scene.setAugmentationOnTop(false);
