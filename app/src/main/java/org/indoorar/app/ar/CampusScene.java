@@ -304,6 +304,9 @@ public final class CampusScene {
             c.setUserData(LabelDeclutter.SIZE_KEY, m.sideMetres());
             captions.attachChild(c);
         }
+        while (captions.getControl(LabelDeclutter.class) != null) {
+            captions.removeControl(LabelDeclutter.class); // from an earlier attach
+        }
         captions.addControl(new LabelDeclutter(cam));
     }
 

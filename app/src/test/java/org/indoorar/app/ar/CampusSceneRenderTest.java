@@ -78,6 +78,23 @@ class CampusSceneRenderTest {
     }
 
     @Test
+    void detachedAndAttachedAgainItHasOneSetOfCaptions() {
+        int before = r.call(() -> scene.graph().augmentation().descendantMatches("marker-caption:.*").size());
+        assertThat(before).isEqualTo(scene.library().size());
+        r.run(() -> {
+            scene.detach();
+            assertThat(scene.view()).isNull();
+            assertThat(scene.graph().augmentation().descendantMatches("marker-caption:.*")).isEmpty();
+            scene.attach(r.app());
+        });
+        capture();
+        assertThat(r.call(() -> scene.graph().augmentation().descendantMatches("marker-caption:.*").size()))
+                .isEqualTo(before);
+        assertThat(r.call(() -> r.app().getStateManager().getState(org.indoorar.scene.render.SceneViewState.class)))
+                .isSameAs(r.call(() -> scene.view()));
+    }
+
+    @Test
     void theOverviewShowsTheFloorAndTheBuildings() {
         r.run(() -> {
             scene.setAugmentationOnTop(false);
