@@ -554,11 +554,14 @@ public final class CampusScene {
     private void restyleModel() {
         graph.setStyle(Branch.MODEL, graph.style(Branch.MODEL).withTransparency(transparency));
         if (transparency > 0 && transparency < 1) {
-            // Blended surfaces that write depth: only the nearest wall shows through the video, not
-            // every wall behind it stacked up (the styler's materials are its own copies).
+            // Blended surfaces that write depth, drawn nearest first (the opaque queue's order): the
+            // nearest wall blends over the video and hides the walls behind it, instead of every wall
+            // behind it stacked up, and those are not drawn at all (a fraction of the pixels shaded).
+            // The styler's materials are its own copies.
             graph.model().depthFirstTraversal(s -> {
                 if (s instanceof Geometry g && g.getMaterial() != null) {
                     g.getMaterial().getAdditionalRenderState().setDepthWrite(true);
+                    g.setQueueBucket(Bucket.Opaque);
                 }
             });
         }

@@ -156,6 +156,7 @@ public final class ArBenchCommand implements Callable<Integer>, OpenGlCommand {
             };
             progress.update("playing " + v.getFileName() + " at its own frame rate ...");
             long t0 = System.nanoTime();
+            long cpu0 = processCpuNanos();
             ArSession session = ArSession.start(new SessionSource.VideoFile(v), cs, k, view, count,
                     frames == null ? 0 : frames);
             try (session) {
@@ -167,6 +168,7 @@ public final class ArBenchCommand implements Callable<Integer>, OpenGlCommand {
             }
             r.capture(); // the last frame submitted is drawn
             double seconds = (System.nanoTime() - t0) / 1e9;
+            double cpuSeconds = (processCpuNanos() - cpu0) / 1e9;
             progress.done();
             SessionEnd e = end.get();
             if (e != null && e.outcome() == SessionEnd.Outcome.FAILED) {
@@ -206,6 +208,10 @@ public final class ArBenchCommand implements Callable<Integer>, OpenGlCommand {
             for (int i = 0; i < ms.length; i++) {
                 out.printf(Locale.ROOT, "  %-26s %6.1f ms  %5.1f %%%n", names[i], ms[i], 100 * ms[i] / sum);
             }
+            out.printf(Locale.ROOT, "process CPU: %.2f of the %d cores on average (%.1f ms of CPU a frame shown); load "
+                            + "average %.1f at the end%n", cpuSeconds / seconds, Runtime.getRuntime().availableProcessors(),
+                    1000 * cpuSeconds / Math.max(1, shown), java.lang.management.ManagementFactory.getOperatingSystemMXBean()
+                            .getSystemLoadAverage());
             out.printf(Locale.ROOT, "the renderer alone (one frame drawn and read back again and again): %.1f ms a frame%n",
                     renderAloneMs);
             out.flush();
@@ -228,6 +234,15 @@ public final class ArBenchCommand implements Callable<Integer>, OpenGlCommand {
             r.capture();
         }
         return (System.nanoTime() - t0) / 1e6 / 30;
+    }
+
+    /** CPU time of the whole process (every thread, Mesa's included), nanoseconds; -1 when unknown. */
+    private static long processCpuNanos() {
+        if (java.lang.management.ManagementFactory.getOperatingSystemMXBean()
+                instanceof com.sun.management.OperatingSystemMXBean os) {
+            return os.getProcessCpuTime();
+        }
+        return -1;
     }
 
     static double quantile(double[] sorted, double q) {
