@@ -47,7 +47,7 @@ final class ModuleMap {
     static List<ArchRule> rules(String root) {
         return List.of(dependencies(root), everyClassInAModule(root), trackingLibraries(root),
                 sceneLibraries(root), gisLibraries(root), markersLibraries(root), dataLibraries(root), onlyAppUsesSwing(root),
-                onlyMainEndsTheJvm(root));
+                arHasNoSwing(root), panesHaveNoJme(root), onlyMainEndsTheJvm(root));
     }
 
     /** Which module may use which: the arrows of the map. */
@@ -113,6 +113,21 @@ final class ModuleMap {
         return noClasses().that().resideInAPackage(root + "..").and().resideOutsideOfPackage(root + ".app..")
                 .should().dependOnClassesThat().resideInAPackage(SWING)
                 .as("only app uses Swing");
+    }
+
+    /** AR mode also runs without a window ({@code indoorar ar --record}, {@code bench ar}). */
+    static ArchRule arHasNoSwing(String root) {
+        return noClasses().that().resideInAPackage(root + ".app.ar..")
+                .should().dependOnClassesThat().resideInAPackage(SWING)
+                .as("app.ar (AR mode, with or without a window) never uses Swing");
+    }
+
+    /** The window's Swing panes are usable (and tested) without OpenGL or a camera. */
+    static ArchRule panesHaveNoJme(String root) {
+        return noClasses().that().resideInAnyPackage(root + ".app.ui.record..", root + ".app.ui.status..",
+                        root + ".app.ui.map..", root + ".app.ui.directions..", root + ".app.ui.measure..")
+                .should().dependOnClassesThat().resideInAnyPackage(JME[0], JME[1], "org.opencv..")
+                .as("the record, status, map, directions and measurement panes never use jME or OpenCV");
     }
 
     /** System.exit from inside a jME canvas application can deadlock in the shutdown hooks. */

@@ -58,18 +58,20 @@ class ModuleMapTest {
     /** Each rule reports exactly the fixture's violations of it. */
     @Test
     void everyRuleReportsItsViolations() {
-        Map<ArchRule, List<String>> expected = Map.of(
-                ModuleMap.dependencies(FIXTURE), List.of("common.UsesConfig", "gltf.UsesScene",
-                        "tracking.UsesGis", "scene.UsesApp", "data.UsesTracking"),
-                ModuleMap.everyClassInAModule(FIXTURE), List.of("elsewhere.Stray"),
-                ModuleMap.trackingLibraries(FIXTURE), List.of("tracking.ShowsASwingWindow", "tracking.UsesJme",
-                        "tracking.ReadsABufferedImage"),
-                ModuleMap.sceneLibraries(FIXTURE), List.of("scene.UsesOpenCv"),
-                ModuleMap.gisLibraries(FIXTURE), List.of("gis.ShowsASwingMap"),
-                ModuleMap.markersLibraries(FIXTURE), List.of("markers.UsesJme"),
-                ModuleMap.dataLibraries(FIXTURE), List.of("data.DrawsAnImage"),
-                ModuleMap.onlyAppUsesSwing(FIXTURE), List.of("tracking.ShowsASwingWindow", "gis.ShowsASwingMap"),
-                ModuleMap.onlyMainEndsTheJvm(FIXTURE), List.of("gis.EndsTheJvm"));
+        Map<ArchRule, List<String>> expected = Map.ofEntries(
+                Map.entry(ModuleMap.dependencies(FIXTURE), List.of("common.UsesConfig", "gltf.UsesScene",
+                        "tracking.UsesGis", "scene.UsesApp", "data.UsesTracking")),
+                Map.entry(ModuleMap.everyClassInAModule(FIXTURE), List.of("elsewhere.Stray")),
+                Map.entry(ModuleMap.trackingLibraries(FIXTURE), List.of("tracking.ShowsASwingWindow", "tracking.UsesJme",
+                        "tracking.ReadsABufferedImage")),
+                Map.entry(ModuleMap.sceneLibraries(FIXTURE), List.of("scene.UsesOpenCv")),
+                Map.entry(ModuleMap.gisLibraries(FIXTURE), List.of("gis.ShowsASwingMap")),
+                Map.entry(ModuleMap.markersLibraries(FIXTURE), List.of("markers.UsesJme")),
+                Map.entry(ModuleMap.dataLibraries(FIXTURE), List.of("data.DrawsAnImage")),
+                Map.entry(ModuleMap.onlyAppUsesSwing(FIXTURE), List.of("tracking.ShowsASwingWindow", "gis.ShowsASwingMap")),
+                Map.entry(ModuleMap.arHasNoSwing(FIXTURE), List.of("app.ar.AsksInADialog")),
+                Map.entry(ModuleMap.panesHaveNoJme(FIXTURE), List.of("app.ui.record.UsesJme")),
+                Map.entry(ModuleMap.onlyMainEndsTheJvm(FIXTURE), List.of("gis.EndsTheJvm")));
         assertThat(expected).hasSize(ModuleMap.rules(FIXTURE).size());
         List<String> keepers = List.of("common.Value", "config.ReadsCommon", "tracking.DetectsWithOpenCv",
                 "scene.DrawsIntoAnImage", "gis.DrawsAMap", "markers.DrawsACode", "data.StoresAValue", "app.Main",
