@@ -26,7 +26,9 @@ import picocli.CommandLine.ScopeType;
         versionProvider = VersionProvider.class,
         description = {"IndoorAR: indoor video-based augmented reality for facility work.",
                 "",
-                "Run 'indoorar TOOL --help' (or 'indoorar help TOOL') to see what a tool does and its options."},
+                "Run 'indoorar TOOL --help' (or 'indoorar help TOOL') to see what a tool does and its options.",
+                "",
+                "Run with no arguments, 'indoorar' opens the window (the 'window' tool) when there is a display."},
         footer = {"Exit codes: 0 done, 2 bad input or usage (the message names the file, and the line and "
                 + "column where there is one), 1 internal error."},
         subcommands = {
@@ -48,6 +50,7 @@ import picocli.CommandLine.ScopeType;
                 org.indoorar.app.cli.db.InspectCommand.class,
                 org.indoorar.app.cli.db.RouteCommand.class,
                 org.indoorar.app.cli.sample.SampleCommand.class,
+                org.indoorar.app.ui.WindowCommand.class,
                 CommandLine.HelpCommand.class,
         })
 public final class IndoorArCli implements Runnable {

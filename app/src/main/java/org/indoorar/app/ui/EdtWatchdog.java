@@ -1,0 +1,126 @@
+package org.indoorar.app.ui;
+
+import java.awt.EventQueue;
+import java.util.Locale;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * Measures how long the event dispatch thread is kept from answering: a daemon thread posts a
+ * probe to the event queue every {@code periodMs}, waits until it runs, and keeps the longest
+ * delay seen (a stall: a slow listener, a database call on the event thread) since the last
+ * {@link #reset()}. A stall over {@link #LIMIT_MS} is logged as a warning with its length; the
+ * longest stall of every minute is logged at debug level.
+ *
+ * <p>The window keeps one running (see docs/window.md for the stalls measured during a load and
+ * during AR); the GUI tests read {@link #maxStallMs()} over a load and over a stretch of AR.
+ */
+public final class EdtWatchdog implements AutoCloseable {
+
+    /** The longest the event thread may be kept busy: the window's responsiveness goal. */
+    public static final double LIMIT_MS = 100;
+
+    private static final Logger LOG = LoggerFactory.getLogger(EdtWatchdog.class);
+
+    private final long periodMs;
+    private final Thread thread;
+    private volatile boolean running = true;
+    private volatile double maxMs;
+    private volatile double lastMs;
+    private volatile long probes;
+    private double minuteMax;
+    private long minuteStart = System.nanoTime();
+
+    private EdtWatchdog(long periodMs) {
+        this.periodMs = periodMs;
+        this.thread = new Thread(this::loop, "indoorar-edt-watchdog");
+        thread.setDaemon(true);
+    }
+
+    /** Starts a watchdog probing every {@code periodMs} milliseconds. */
+    public static EdtWatchdog start(long periodMs) {
+        if (periodMs < 1) {
+            throw new IllegalArgumentException("period must be at least 1 ms, got " + periodMs);
+        }
+        EdtWatchdog w = new EdtWatchdog(periodMs);
+        w.thread.start();
+        return w;
+    }
+
+    private void loop() {
+        while (running) {
+            long posted = System.nanoTime();
+            CountDownLatch ran = new CountDownLatch(1);
+            EventQueue.invokeLater(ran::countDown);
+            try {
+                while (!ran.await(1, TimeUnit.SECONDS)) {
+                    if (!running) {
+                        return;
+                    }
+                    LOG.warn("the event thread has not answered for {} ms",
+                            Math.round((System.nanoTime() - posted) / 1e6));
+                }
+                record((System.nanoTime() - posted) / 1e6);
+                Thread.sleep(periodMs);
+            } catch (InterruptedException e) {
+                return;
+            }
+        }
+    }
+
+    private synchronized void record(double ms) {
+        lastMs = ms;
+        probes++;
+        if (ms > maxMs) {
+            maxMs = ms;
+        }
+        if (ms > LIMIT_MS) {
+            LOG.warn("event thread stalled {} ms (goal: at most {} ms)", format(ms), format(LIMIT_MS));
+        }
+        minuteMax = Math.max(minuteMax, ms);
+        long now = System.nanoTime();
+        if (now - minuteStart > 60_000_000_000L) {
+            LOG.debug("event thread: longest stall in the last minute {} ms", format(minuteMax));
+            minuteMax = 0;
+            minuteStart = now;
+        }
+    }
+
+    /** The longest stall since the start or the last {@link #reset()}, milliseconds. */
+    public double maxStallMs() {
+        return maxMs;
+    }
+
+    /** The last probe's delay, milliseconds. */
+    public double lastStallMs() {
+        return lastMs;
+    }
+
+    /** Probes answered since the start or the last reset. */
+    public long probes() {
+        return probes;
+    }
+
+    /** Forgets the stalls seen so far (to measure one stretch: a load, a run of AR). */
+    public synchronized void reset() {
+        maxMs = 0;
+        probes = 0;
+    }
+
+    /** A one-line summary for the log: "event thread: longest stall 12.3 ms over 456 probes". */
+    public String summary() {
+        return "event thread: longest stall " + format(maxMs) + " ms over " + probes + " probes";
+    }
+
+    private static String format(double ms) {
+        return String.format(Locale.ROOT, "%.1f", ms);
+    }
+
+    @Override
+    public void close() {
+        running = false;
+        thread.interrupt();
+    }
+}
