@@ -24,7 +24,11 @@ public final class EdtWatchdog implements AutoCloseable {
 
     private static final Logger LOG = LoggerFactory.getLogger(EdtWatchdog.class);
 
+    /** After how long a stall the event thread's stack is logged (what it is waiting for). */
+    static final long STACK_AFTER_MS = 120;
+
     private final long periodMs;
+    private volatile Thread edt;
     private final Thread thread;
     private volatile boolean running = true;
     private volatile double maxMs;
@@ -53,14 +57,20 @@ public final class EdtWatchdog implements AutoCloseable {
         while (running) {
             long posted = System.nanoTime();
             CountDownLatch ran = new CountDownLatch(1);
-            EventQueue.invokeLater(ran::countDown);
+            EventQueue.invokeLater(() -> {
+                edt = Thread.currentThread();
+                ran.countDown();
+            });
             try {
-                while (!ran.await(1, TimeUnit.SECONDS)) {
+                int told = 0;
+                while (!ran.await(told == 0 ? STACK_AFTER_MS : 100, TimeUnit.MILLISECONDS)) {
                     if (!running) {
                         return;
                     }
-                    LOG.warn("the event thread has not answered for {} ms",
-                            Math.round((System.nanoTime() - posted) / 1e6));
+                    if (told++ < 3) {
+                        LOG.warn("the event thread has not answered for {} ms; it is at: {}",
+                                Math.round((System.nanoTime() - posted) / 1e6), where(edt));
+                    }
                 }
                 record((System.nanoTime() - posted) / 1e6);
                 Thread.sleep(periodMs);
@@ -68,6 +78,19 @@ public final class EdtWatchdog implements AutoCloseable {
                 return;
             }
         }
+    }
+
+    /** The top of a thread's stack, for the log. */
+    static String where(Thread t) {
+        if (t == null) {
+            return "(not known yet)";
+        }
+        StringBuilder b = new StringBuilder(t.getName()).append(' ').append(t.getState());
+        StackTraceElement[] st = t.getStackTrace();
+        for (int i = 0; i < Math.min(14, st.length); i++) {
+            b.append("\n    at ").append(st[i]);
+        }
+        return b.toString();
     }
 
     private synchronized void record(double ms) {

@@ -23,9 +23,10 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
- * The jME application drawn into an AWT canvas inside the window (jME 3.8's LWJGL 3 canvas,
- * {@code com.jme3.system.lwjgl.LwjglCanvas}, which {@link SimpleApplication#createCanvas()} makes
- * for the desktop). The render thread is jME's own; everything that changes the scene goes through
+ * The jME application drawn into an AWT canvas inside the window: by default jME's AWT panel
+ * (offscreen rendering read back into the canvas), else jME 3.8's LWJGL 3 canvas
+ * ({@code com.jme3.system.lwjgl.LwjglCanvas}, which {@link SimpleApplication#createCanvas()} makes
+ * for the desktop); see {@link Backend}. The render thread is jME's own; everything that changes the scene goes through
  * {@link #enqueue} or {@link #call}. {@link #stop()} ends it through jME's own {@code stop}, never
  * through {@code System.exit}.
  *
@@ -38,17 +39,58 @@ public final class JmeCanvas {
 
     private final App app;
     private final Canvas canvas;
+    private final Backend backend;
 
-    private JmeCanvas(App app, Canvas canvas) {
+    private JmeCanvas(App app, Canvas canvas, Backend backend) {
         this.app = app;
         this.canvas = canvas;
+        this.backend = backend;
+    }
+
+    /** How jME's frames reach the window. */
+    public enum Backend {
+        /**
+         * jME renders offscreen and each frame is read back and drawn into an AWT canvas
+         * ({@code com.jme3.system.awt.AwtPanel}); the AWT lock is held only while the picture is
+         * drawn. The default: see {@link #create}.
+         */
+        PANEL,
+        /**
+         * jME's LWJGL 3 canvas for AWT ({@code com.jme3.system.lwjgl.LwjglCanvas}): OpenGL draws
+         * straight into the canvas, but the canvas holds AWT's lock for the whole frame, so every
+         * Swing repaint waits for the frame being drawn.
+         */
+        LWJGL_CANVAS;
+
+        /** The backend the {@code indoorar.canvas} system property names ({@code panel}, {@code lwjgl}), else PANEL. */
+        public static Backend fromProperty() {
+            String v = System.getProperty("indoorar.canvas", "panel").strip().toLowerCase(java.util.Locale.ROOT);
+            return v.startsWith("lwjgl") ? LWJGL_CANVAS : PANEL;
+        }
+    }
+
+    /** jME's AWT panels context says "reshape is not supported" at each resize, which it handles itself. */
+    private static final java.util.logging.Logger PANELS_LOG =
+            java.util.logging.Logger.getLogger(com.jme3.system.awt.AwtPanelsContext.class.getName());
+
+    /**
+     * Makes the application and its canvas with the backend of {@link Backend#fromProperty()}.
+     *
+     * <p>Why the panel is the default: with Mesa's software renderer a frame of the campus takes
+     * tens to hundreds of milliseconds, and the LWJGL canvas keeps AWT's lock (its drawing
+     * surface's) for the whole of it; measured under Xvfb with a label repainted ten times a
+     * second, the event thread then waited up to 407 ms at 3.5 frames a second, against 88 ms
+     * with the panel (docs/window.md).
+     */
+    public static JmeCanvas create(int width, int height) {
+        return create(width, height, Backend.fromProperty());
     }
 
     /**
      * Makes the application and its canvas (not yet drawing: add the canvas to a shown window,
      * then {@link #start()}). Event thread.
      */
-    public static JmeCanvas create(int width, int height) {
+    public static JmeCanvas create(int width, int height, Backend backend) {
         EventThread.check();
         AppSettings s = new AppSettings(true);
         s.setWidth(width);
@@ -56,26 +98,45 @@ public final class JmeCanvas {
         s.setRenderer(AppSettings.LWJGL_OPENGL32);
         s.setAudioRenderer(null);
         s.setSamples(0);
-        s.setVSync(true);
+        s.setVSync(false);
         s.setFrameRate(60);
         s.setGammaCorrection(true);
         App app = new App();
-        app.setSettings(s);
         app.setShowSettings(false);
         app.setPauseOnLostFocus(false);
-        app.createCanvas();
-        JmeCanvasContext ctx = (JmeCanvasContext) app.getContext();
-        Canvas c = ctx.getCanvas();
+        Canvas c;
+        if (backend == Backend.PANEL) {
+            PANELS_LOG.setLevel(java.util.logging.Level.OFF);
+            s.setCustomRenderer(com.jme3.system.awt.AwtPanelsContext.class);
+            app.setSettings(s);
+            app.start(); // jME's thread with an offscreen context; the panel shows its frames
+            com.jme3.system.awt.AwtPanelsContext ctx = (com.jme3.system.awt.AwtPanelsContext) app.getContext();
+            com.jme3.system.awt.AwtPanel panel = ctx.createPanel(com.jme3.system.awt.PaintMode.Accelerated);
+            ctx.setInputSource(panel);
+            app.enqueue(() -> panel.attachTo(true, app.getViewPort()));
+            c = panel;
+        } else {
+            app.setSettings(s);
+            app.createCanvas();
+            c = ((JmeCanvasContext) app.getContext()).getCanvas();
+        }
         c.setPreferredSize(new Dimension(width, height));
         c.setMinimumSize(new Dimension(64, 48));
         c.setName("renderCanvas");
         c.setFocusable(true);
-        return new JmeCanvas(app, c);
+        return new JmeCanvas(app, c, backend);
+    }
+
+    /** How this canvas shows jME's frames. */
+    public Backend backend() {
+        return backend;
     }
 
     /** Starts drawing (the canvas should be in a displayable window). */
     public void start() {
-        app.startCanvas(false);
+        if (backend == Backend.LWJGL_CANVAS) {
+            app.startCanvas(false);
+        }
     }
 
     /**
@@ -202,6 +263,28 @@ public final class JmeCanvas {
             RenderThreadWarden.guard(rootNode);
             RenderThreadWarden.guard(guiNode);
             stateManager.attach(new RenderThreadWarden());
+            stateManager.attach(new com.jme3.app.state.BaseAppState() {
+                @Override
+                protected void initialize(com.jme3.app.Application a) {
+                }
+
+                @Override
+                protected void cleanup(com.jme3.app.Application a) {
+                }
+
+                @Override
+                protected void onEnable() {
+                }
+
+                @Override
+                protected void onDisable() {
+                }
+
+                @Override
+                public void postRender() {
+                    grabIfAsked();
+                }
+            });
             viewPort.setBackgroundColor(new ColorRGBA(0.16f, 0.18f, 0.21f, 1f));
             inputManager.setCursorVisible(true);
             windowStart = System.nanoTime();
@@ -224,9 +307,8 @@ public final class JmeCanvas {
             }
         }
 
-        @Override
-        public void postRender() {
-            super.postRender();
+        /** After the frame is drawn (app states' postRender): a requested read-back. */
+        void grabIfAsked() {
             CompletableFuture<BufferedImage> f = grab.getAndSet(null);
             if (f != null) {
                 try {
@@ -238,8 +320,8 @@ public final class JmeCanvas {
         }
 
         private BufferedImage readBack() {
-            int w = context.getFramebufferWidth() > 0 ? context.getFramebufferWidth() : settings.getWidth();
-            int h = context.getFramebufferHeight() > 0 ? context.getFramebufferHeight() : settings.getHeight();
+            int w = cam.getWidth();
+            int h = cam.getHeight();
             ByteBuffer buf = com.jme3.util.BufferUtils.createByteBuffer(w * h * 4);
             renderer.readFrameBuffer(null, buf);
             BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);

@@ -205,6 +205,9 @@ public final class MainWindow {
         JPanel rendering = new JPanel(new BorderLayout());
         rendering.setName("renderingPane");
         rendering.add(jme.canvas(), BorderLayout.CENTER);
+        // the canvas takes keys for navigation, never text: no input method (the X input method's
+        // first creation alone kept the event thread busy for half a second)
+        jme.canvas().enableInputMethods(false);
         rendering.setMinimumSize(new Dimension(320, 240));
 
         recordSlot.setName("recordSlot");
@@ -375,11 +378,18 @@ public final class MainWindow {
         if (first == null) {
             first = settings.lastCampus().filter(Campus::isCampus).or(Campus::bundledSample).orElse(null);
         }
-        if (first == null) {
-            message("no campus to open: choose one with File > Open campus folder");
-        } else {
-            Path f = first;
-            // the canvas's context is made on jME's thread: load once it draws (the asset manager is ready then)
+        Path f = first;
+        // The window's first paint (Java2D's pipelines, the fonts, the X input method: a second
+        // or two on a busy 2-core machine) is done before the campus loads, so that the load's
+        // measured stall is the load's own.
+        frame.getRootPane().paintImmediately(frame.getRootPane().getBounds());
+        jme.canvas().requestFocusInWindow();
+        EventThread.run(() -> EventThread.run(() -> {
+            if (f == null) {
+                message("no campus to open: choose one with File > Open campus folder");
+                return;
+            }
+            // the 3D context is made on jME's thread: load once it draws (the asset manager is ready then)
             loadWorker.execute(() -> {
                 try {
                     if (!jme.awaitReady(30, TimeUnit.SECONDS)) {
@@ -394,7 +404,7 @@ public final class MainWindow {
                 }
                 EventThread.run(() -> openCampus(f));
             });
-        }
+        }));
         openDatabase();
     }
 
@@ -671,7 +681,6 @@ public final class MainWindow {
     private void installRecordPane(FacilityDatabase d) {
         EventThread.check();
         recordPane = new RecordPane(d, dbWorker, settings.text("inspector").orElse(null));
-        recordPane.setName("recordPane");
         recordPane.onMessage(this::message);
         recordPane.onDefectAdded(def -> {
             settings.setText("inspector", recordPane.inspectorName());
@@ -741,46 +750,43 @@ public final class MainWindow {
 
     private void viewChanged(ViewPane.Change c) {
         EventThread.check();
-        switch (c) {
-            case ViewPane.Change.Mode m -> {
-                if (m.branch() == Branch.MODEL) {
-                    settings.setDisplayMode(m.mode());
-                }
-            }
-            case ViewPane.Change.Transparency t -> settings.setVrTransparency(t.value());
-            case ViewPane.Change.Lights l -> settings.setFlag("lights", l.on());
-            case ViewPane.Change.Names n -> settings.setFlag("buildingNames", n.shown());
-            case ViewPane.Change.Navigation n -> settings.setNavigation(n.kind());
-            case ViewPane.Change.Home h -> { }
+        if (c instanceof ViewPane.Change.Mode m && m.branch() == Branch.MODEL) {
+            settings.setDisplayMode(m.mode());
+        } else if (c instanceof ViewPane.Change.Transparency t) {
+            settings.setVrTransparency(t.value());
+        } else if (c instanceof ViewPane.Change.Lights l) {
+            settings.setFlag("lights", l.on());
+        } else if (c instanceof ViewPane.Change.Names n) {
+            settings.setFlag("buildingNames", n.shown());
+        } else if (c instanceof ViewPane.Change.Navigation n) {
+            settings.setNavigation(n.kind());
         }
         CampusScene s = scene;
         if (s == null) {
             return;
         }
+        boolean inAr = ar;
+        NavigationKind kind = settings.navigation();
         jme.enqueue(() -> {
-            switch (c) {
-                case ViewPane.Change.Mode m -> s.graph().setStyle(m.branch(), s.graph().style(m.branch()).withMode(m.mode()));
-                case ViewPane.Change.Transparency t -> {
-                    if (!ar) {
-                        s.setTransparency(t.value());
-                    }
+            Camera cam = jme.app().getCamera();
+            if (c instanceof ViewPane.Change.Mode m) {
+                s.graph().setStyle(m.branch(), s.graph().style(m.branch()).withMode(m.mode()));
+            } else if (c instanceof ViewPane.Change.Transparency t) {
+                if (!inAr) {
+                    s.setTransparency(t.value());
                 }
-                case ViewPane.Change.Lights l -> s.graph().setLightsOn(l.on());
-                case ViewPane.Change.Names n -> s.setBuildingNamesShown(n.shown());
-                case ViewPane.Change.Navigation n -> {
-                    if (nav != null) {
-                        Camera cam = jme.app().getCamera();
-                        nav.setNavigation(Navigations.create(n.kind(), cam, SPEEDS, orbitDistance(cam)));
-                    }
+            } else if (c instanceof ViewPane.Change.Lights l) {
+                s.graph().setLightsOn(l.on());
+            } else if (c instanceof ViewPane.Change.Names n) {
+                s.setBuildingNamesShown(n.shown());
+            } else if (c instanceof ViewPane.Change.Navigation n) {
+                if (nav != null) {
+                    nav.setNavigation(Navigations.create(n.kind(), cam, SPEEDS, orbitDistance(cam)));
                 }
-                case ViewPane.Change.Home h -> {
-                    if (arView == null) {
-                        Camera cam = jme.app().getCamera();
-                        CameraConversion.applyPose(cam, s.site(), s.overview());
-                        if (nav != null) {
-                            nav.setNavigation(Navigations.create(settings.navigation(), cam, SPEEDS, orbitDistance(cam)));
-                        }
-                    }
+            } else if (c instanceof ViewPane.Change.Home && arView == null) {
+                CameraConversion.applyPose(cam, s.site(), s.overview());
+                if (nav != null) {
+                    nav.setNavigation(Navigations.create(kind, cam, SPEEDS, orbitDistance(cam)));
                 }
             }
         });

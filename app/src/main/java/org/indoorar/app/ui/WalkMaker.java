@@ -45,7 +45,7 @@ public final class WalkMaker {
             cmd.add("-Dindoorar.home=" + home);
         }
         cmd.add("-cp");
-        cmd.add(System.getProperty("java.class.path"));
+        cmd.add(System.getProperty("surefire.test.class.path", System.getProperty("java.class.path")));
         cmd.add("org.indoorar.app.Main");
         cmd.add("sample");
         cmd.add("walk");
