@@ -47,6 +47,9 @@ public final class JmeCanvas {
         this.backend = backend;
     }
 
+    /** At most this many frames a second: the video's rate, and CPU left to the tracker on a small machine. */
+    public static final int FRAME_RATE = 30;
+
     /** How jME's frames reach the window. */
     public enum Backend {
         /**
@@ -99,7 +102,7 @@ public final class JmeCanvas {
         s.setAudioRenderer(null);
         s.setSamples(0);
         s.setVSync(false);
-        s.setFrameRate(60);
+        s.setFrameRate(FRAME_RATE);
         s.setGammaCorrection(true);
         App app = new App();
         app.setShowSettings(false);

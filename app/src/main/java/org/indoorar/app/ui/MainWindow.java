@@ -712,7 +712,11 @@ public final class MainWindow {
                 if (records.isPresent()) {
                     var r = d.seedIfEmpty(records.get(), c.site());
                     if (r.isPresent()) {
-                        seeded = "the empty database was seeded from " + records.get().getFileName() + ": " + r.get();
+                        var rows = r.get().rowsPerFile();
+                        seeded = "the empty database was seeded from the campus's " + records.get().getFileName()
+                                + ": " + rows.getOrDefault("elements.csv", 0) + " elements, "
+                                + rows.getOrDefault("rooms.csv", 0) + " rooms, "
+                                + rows.getOrDefault("documents.csv", 0) + " documents";
                     }
                 }
                 List<Records.Defect> defects = new ArrayList<>();

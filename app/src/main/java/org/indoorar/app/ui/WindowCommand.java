@@ -13,8 +13,12 @@ import picocli.CommandLine.Option;
 
 /** {@code indoorar window}: the desktop application (what {@code indoorar} with no tool opens). */
 @Command(name = "window",
-        description = {"Open the IndoorAR window: the campus in VR (orbit, fly, drive), AR over a webcam or a "
-                + "recording, picking an element to see and add to its record in the facility database.",
+        mixinStandardHelpOptions = true,
+        description = {"Open the IndoorAR window.",
+                "",
+                "The campus in VR (orbit, fly, drive) and in AR over a webcam or a recording; a click on an element "
+                        + "(or 2 s of looking at it in AR) shows its record from the facility database, where notes "
+                        + "and defects are added.",
                 "",
                 "Run without a tool, 'indoorar' opens it on the last campus, else on the bundled sample campus. "
                         + "Needs a display (an X server, or xvfb-run)."})
@@ -30,8 +34,8 @@ public final class WindowCommand implements Callable<Integer>, OpenGlCommand {
                     + "folder).")
     String db;
 
-    @Option(names = "--settings", paramLabel = "FILE", hidden = true,
-            description = "The settings file (default: window.properties in the user's configuration folder).")
+    /** The settings file instead of the user's (for tests; not in the help). */
+    @Option(names = "--settings", paramLabel = "FILE", hidden = true)
     Path settingsFile;
 
     /** Whether this JVM can show a window. */
