@@ -11,8 +11,9 @@ import org.slf4j.LoggerFactory;
  * Measures how long the event dispatch thread is kept from answering: a daemon thread posts a
  * probe to the event queue every {@code periodMs}, waits until it runs, and keeps the longest
  * delay seen (a stall: a slow listener, a database call on the event thread) since the last
- * {@link #reset()}. A stall over {@link #LIMIT_MS} is logged as a warning with its length; the
- * longest stall of every minute is logged at debug level.
+ * {@link #reset()}. A stall over {@link #LIMIT_MS} is logged at debug level with its length and,
+ * while it lasts, where the event thread is (its stack: what keeps it); one of a second or more is a
+ * warning. The longest stall of every minute is logged at debug level ({@code INDOORAR_LOG=debug}).
  *
  * <p>The window keeps one running (see docs/window.md for the stalls measured during a load and
  * during AR); the GUI tests read {@link #maxStallMs()} over a load and over a stretch of AR.
@@ -67,9 +68,12 @@ public final class EdtWatchdog implements AutoCloseable {
                     if (!running) {
                         return;
                     }
-                    if (told++ < 3) {
-                        LOG.warn("the event thread has not answered for {} ms; it is at: {}",
-                                Math.round((System.nanoTime() - posted) / 1e6), where(edt));
+                    long waited = Math.round((System.nanoTime() - posted) / 1e6);
+                    if (waited >= 1000 && told < 100) {
+                        told = 100;
+                        LOG.warn("the event thread has not answered for {} ms; it is at: {}", waited, where(edt));
+                    } else if (told++ < 3 && LOG.isDebugEnabled()) {
+                        LOG.debug("the event thread has not answered for {} ms; it is at: {}", waited, where(edt));
                     }
                 }
                 record((System.nanoTime() - posted) / 1e6);
@@ -100,7 +104,7 @@ public final class EdtWatchdog implements AutoCloseable {
             maxMs = ms;
         }
         if (ms > LIMIT_MS) {
-            LOG.warn("event thread stalled {} ms (goal: at most {} ms)", format(ms), format(LIMIT_MS));
+            LOG.debug("event thread stalled {} ms (goal: at most {} ms)", format(ms), format(LIMIT_MS));
         }
         minuteMax = Math.max(minuteMax, ms);
         long now = System.nanoTime();
