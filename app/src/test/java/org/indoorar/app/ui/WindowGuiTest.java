@@ -356,6 +356,68 @@ class WindowGuiTest {
         assertThat(w.arStallMs()).as("event thread's longest stall during AR, ms").isLessThan(500);
     }
 
+    @Test
+    @Order(8)
+    void theDarkThemeIsSwitchedToAndRemembered() throws Exception {
+        EventThread.run(() -> findAnywhere("darkTheme", AbstractButton.class).doClick());
+        waitFor("the dark look", 10, () -> call(Themes::isDark));
+        screenshot("window-dark");
+        assertThat(Files.readString(tmp.resolve("window.properties"))).contains("theme=dark");
+        EventThread.run(() -> findAnywhere("lightTheme", AbstractButton.class).doClick());
+        waitFor("the light look", 10, () -> !call(Themes::isDark));
+        assertThat(Files.readString(tmp.resolve("window.properties"))).contains("theme=light");
+    }
+
+    @Test
+    @Order(9)
+    void aCancelledLoadKeepsTheCampusShown() throws Exception {
+        CampusScene before = w.scene();
+        EventThread.call(() -> {
+            w.openCampus(CAMPUS);
+            findAnywhere("cancelLoad", AbstractButton.class).doClick();
+            return null;
+        });
+        waitFor("the load to end", 60, () -> !call(w::isLoading));
+        assertThat(call(w::messagesText)).contains("loading cancelled; still showing Concordia");
+        assertThat(w.scene()).isSameAs(before);
+    }
+
+    @Test
+    @Order(10)
+    void aBadCampusFileIsADialogNamingItsLineAndTheWindowStays(@TempDir Path bad) throws Exception {
+        Files.writeString(bad.resolve("campus.properties"), "name=Broken\nmodels=nowhere.glb\nlibrary=none.xml\n");
+        CampusScene before = w.scene();
+        EventThread.run(() -> w.openCampus(bad));
+        javax.swing.JOptionPane pane = null;
+        long end = System.nanoTime() + 30_000_000_000L;
+        while (pane == null && System.nanoTime() < end) {
+            pane = call(() -> {
+                for (Window win : Window.getWindows()) {
+                    if (win instanceof JDialog jd && jd.isShowing()) {
+                        javax.swing.JOptionPane p = find(jd, null, javax.swing.JOptionPane.class);
+                        if (p != null) {
+                            return p;
+                        }
+                    }
+                }
+                return null;
+            });
+            Thread.sleep(50);
+        }
+        assertThat(pane).as("an error dialog").isNotNull();
+        javax.swing.JOptionPane shown = pane;
+        String text = call(() -> String.valueOf(shown.getMessage()));
+        assertThat(text.replace('\n', ' ')).contains("campus.properties:2").contains("nowhere.glb");
+        EventThread.call(() -> {
+            javax.swing.SwingUtilities.getWindowAncestor(shown).dispose();
+            return null;
+        });
+        assertThat(w.scene()).isSameAs(before);
+        assertThat(call(() -> w.frame().isShowing())).isTrue();
+        long f0 = w.jme().frames();
+        waitFor("frames still drawn", 10, () -> w.jme().frames() > f0 + 3);
+    }
+
     // ------------------------------------------------------------------ helpers
 
     static <T> T call(java.util.concurrent.Callable<T> c) {
@@ -436,7 +498,7 @@ class WindowGuiTest {
     @SuppressWarnings("unchecked")
     static <T extends Component> T find(Container root, String name, Class<T> type) {
         for (Component c : root.getComponents()) {
-            if (name.equals(c.getName()) && type.isInstance(c)) {
+            if ((name == null || name.equals(c.getName())) && type.isInstance(c)) {
                 return (T) c;
             }
             if (c instanceof Container k) {
