@@ -273,13 +273,17 @@ class WindowGuiTest {
     @Test
     @Order(6)
     void startArOnTheSampleWalkTracksAndShowsTheVideo() throws Exception {
-        Path avi = tmp.resolve("walk60.avi");
-        CliRun walk = CliProcess.run(tmp, Map.of(), "sample", "walk", "--campus", CAMPUS.toString(), "--frames", "60",
-                "--out", avi.toString());
-        if (walk.exitCode() == 1 && walk.err().contains("OpenGL")) {
-            skipOrFail("no OpenGL for 'sample walk': " + walk.err());
+        // -Dindoorar.window.walk=WALK.avi: a longer recording of the sample walk, to measure AR in the window
+        String given = System.getProperty("indoorar.window.walk");
+        Path avi = given != null ? Path.of(given) : tmp.resolve("walk60.avi");
+        if (given == null) {
+            CliRun walk = CliProcess.run(tmp, Map.of(), "sample", "walk", "--campus", CAMPUS.toString(), "--frames", "60",
+                    "--out", avi.toString());
+            if (walk.exitCode() == 1 && walk.err().contains("OpenGL")) {
+                skipOrFail("no OpenGL for 'sample walk': " + walk.err());
+            }
+            assertThat(walk.exitCode()).as(walk.err()).isZero();
         }
-        assertThat(walk.exitCode()).as(walk.err()).isZero();
         beforeAr = w.cameraPose().get(5, TimeUnit.SECONDS);
 
         AbstractButton start = call(() -> findAnywhere("startAr", AbstractButton.class));
@@ -301,15 +305,21 @@ class WindowGuiTest {
         assertThat(call(() -> findAnywhere("navigation", Component.class).isEnabled())).isFalse();
 
         java.util.Set<TrackingState> seen = java.util.EnumSet.noneOf(TrackingState.class);
-        long shownMax = 0;
-        long end = System.nanoTime() + 60_000_000_000L;
+        ArStats running = null;
+        long end = System.nanoTime() + 90_000_000_000L;
         while (System.nanoTime() < end && !call(w::messagesText).contains("the recording ended")) {
             ArStats st = w.arView().stats();
             if (st.state() != null) {
                 seen.add(st.state());
             }
-            shownMax = Math.max(shownMax, st.shown());
+            if (st.fps() > 0) {
+                running = st;
+            }
             Thread.sleep(20);
+        }
+        if (running != null) {
+            System.out.printf("window: AR while the recording ran: %.1f frames shown/s, latency median %.0f ms, p95 %.0f ms"
+                    + "%n", running.fps(), running.latencyMedianMs(), running.latencyP95Ms());
         }
         assertThat(call(w::messagesText)).as("the recording played to its end").contains("the recording ended");
         Thread.sleep(600); // the status bar's next update
@@ -359,11 +369,11 @@ class WindowGuiTest {
     @Test
     @Order(8)
     void theDarkThemeIsSwitchedToAndRemembered() throws Exception {
-        EventThread.run(() -> findAnywhere("darkTheme", AbstractButton.class).doClick());
+        EventThread.run(() -> menuItem("darkTheme").doClick());
         waitFor("the dark look", 10, () -> call(Themes::isDark));
         screenshot("window-dark");
         assertThat(Files.readString(tmp.resolve("window.properties"))).contains("theme=dark");
-        EventThread.run(() -> findAnywhere("lightTheme", AbstractButton.class).doClick());
+        EventThread.run(() -> menuItem("lightTheme").doClick());
         waitFor("the light look", 10, () -> !call(Themes::isDark));
         assertThat(Files.readString(tmp.resolve("window.properties"))).contains("theme=light");
     }
@@ -418,6 +428,26 @@ class WindowGuiTest {
         waitFor("frames still drawn", 10, () -> w.jme().frames() > f0 + 3);
     }
 
+    @Test
+    @Order(11)
+    void aGisLayerIsExtrudedIntoTheCampus() throws Exception {
+        int before = w.scene().campus().models().size();
+        EventThread.run(() -> w.addGisLayer(CAMPUS.resolve("campus-footprints.geojson")));
+        waitFor("the campus with the layer", 120, () -> !call(w::isLoading)
+                && w.scene().campus().models().size() == before + 1);
+        assertThat(w.scene().campus().gis()).isEqualTo(CAMPUS.resolve("campus-footprints.geojson"));
+        assertThat(call(w::messagesText)).contains("extruding campus-footprints.geojson");
+        // the defect saved before is in the database: the new scene shows it as a sphere again
+        waitFor("the defects read back", 30, () -> call(w::messagesText).contains("1 defect recorded in the database"));
+        waitFor("the defect's sphere", 10, () -> {
+            try {
+                return w.jme().call(() -> w.scene().defects().getQuantity()).get(5, TimeUnit.SECONDS) == 1;
+            } catch (Exception e) {
+                throw new IllegalStateException(e);
+            }
+        });
+    }
+
     // ------------------------------------------------------------------ helpers
 
     static <T> T call(java.util.concurrent.Callable<T> c) {
@@ -453,6 +483,19 @@ class WindowGuiTest {
         Path f = SHOTS.resolve(name + ".png");
         ImageIO.write(img, "png", f.toFile());
         return f;
+    }
+
+    /** A menu item of the window's menu bar by name (menu items are not in the window's tree until shown). */
+    javax.swing.JMenuItem menuItem(String name) {
+        javax.swing.JMenuBar bar = w.frame().getJMenuBar();
+        for (int i = 0; i < bar.getMenuCount(); i++) {
+            for (Component c : bar.getMenu(i).getMenuComponents()) {
+                if (c instanceof javax.swing.JMenuItem mi && name.equals(mi.getName())) {
+                    return mi;
+                }
+            }
+        }
+        throw new AssertionError("no menu item " + name);
     }
 
     JDialog waitForDialog(String name) throws InterruptedException {
