@@ -257,7 +257,7 @@ public final class MainWindow {
         frame.setContentPane(content);
 
         viewPane.set(settings.displayMode(), settings.vrTransparency(), settings.flag("lights", true),
-                settings.flag("buildingNames", true), settings.navigation());
+                settings.flag("shaded", true), settings.flag("buildingNames", true), settings.navigation());
         viewPane.onChange(this::viewChanged);
         trackingPane.setTransparency(settings.arTransparency());
         trackingPane.setAutoPick(settings.flag("autoPick", true));
@@ -607,6 +607,7 @@ public final class MainWindow {
         s.graph().setStyle(Branch.MODEL, m.withMode(settings.displayMode()));
         s.setTransparency(ar ? settings.arTransparency() : settings.vrTransparency());
         s.graph().setLightsOn(settings.flag("lights", true));
+        s.setModelLit(settings.flag("shaded", true));
         s.setBuildingNamesShown(settings.flag("buildingNames", true));
     }
 
@@ -762,6 +763,8 @@ public final class MainWindow {
             settings.setFlag("lights", l.on());
         } else if (c instanceof ViewPane.Change.Names n) {
             settings.setFlag("buildingNames", n.shown());
+        } else if (c instanceof ViewPane.Change.Shaded sh) {
+            settings.setFlag("shaded", sh.on());
         } else if (c instanceof ViewPane.Change.Navigation n) {
             settings.setNavigation(n.kind());
         }
@@ -783,6 +786,10 @@ public final class MainWindow {
                 s.graph().setLightsOn(l.on());
             } else if (c instanceof ViewPane.Change.Names n) {
                 s.setBuildingNamesShown(n.shown());
+            } else if (c instanceof ViewPane.Change.Shaded sh) {
+                if (arView == null) {
+                    s.setModelLit(sh.on());
+                }
             } else if (c instanceof ViewPane.Change.Navigation n) {
                 if (nav != null) {
                     nav.setNavigation(Navigations.create(n.kind(), cam, SPEEDS, orbitDistance(cam)));

@@ -36,6 +36,8 @@ public final class ViewPane extends JPanel {
         record Transparency(double value) implements Change { }
         /** The scene's lights on or off (off: every surface at its own colour). */
         record Lights(boolean on) implements Change { }
+        /** The model shaded by the lights (true) or drawn flat, about ten times faster on a software renderer. */
+        record Shaded(boolean on) implements Change { }
         /** The building names shown or hidden. */
         record Names(boolean shown) implements Change { }
         /** The navigation behaviour. */
@@ -48,6 +50,7 @@ public final class ViewPane extends JPanel {
     private final JComboBox<DisplayMode> augMode = new JComboBox<>(DisplayMode.values());
     private final JSlider transparency = new JSlider(0, 100, 0);
     private final JCheckBox lights = new JCheckBox("Lights", true);
+    private final JCheckBox shaded = new JCheckBox("Shaded model (flat is faster)", true);
     private final JCheckBox names = new JCheckBox("Building names", true);
     private final JComboBox<NavigationKind> navigation = new JComboBox<>(NavigationKind.values());
     private final javax.swing.JButton home = new javax.swing.JButton("Overview");
@@ -64,6 +67,7 @@ public final class ViewPane extends JPanel {
         transparency.setName("vrTransparency");
         lights.setName("lights");
         names.setName("buildingNames");
+        shaded.setName("shaded");
         navigation.setName("navigation");
         home.setName("overview");
         javax.swing.ListCellRenderer<Object> words = new javax.swing.DefaultListCellRenderer() {
@@ -93,6 +97,7 @@ public final class ViewPane extends JPanel {
         row = field(row, "Model transparency", transparency);
         row = section(row, "Rendering attributes");
         row = field(row, null, lights);
+        row = field(row, null, shaded);
         row = field(row, null, names);
         row = section(row, "Navigation behaviour");
         row = field(row, "Navigation", navigation);
@@ -113,6 +118,7 @@ public final class ViewPane extends JPanel {
         transparency.addChangeListener(e -> fire(new Change.Transparency(transparency.getValue() / 100.0)));
         lights.addActionListener(e -> fire(new Change.Lights(lights.isSelected())));
         names.addActionListener(e -> fire(new Change.Names(names.isSelected())));
+        shaded.addActionListener(e -> fire(new Change.Shaded(shaded.isSelected())));
         navigation.addActionListener(e -> fire(new Change.Navigation((NavigationKind) navigation.getSelectedItem())));
         home.addActionListener(e -> fire(new Change.Home()));
     }
@@ -185,10 +191,12 @@ public final class ViewPane extends JPanel {
     }
 
     /** Shows values without telling the listener (settings read at start). */
-    public void set(DisplayMode model, double vrTransparency, boolean lightsOn, boolean namesShown, NavigationKind nav) {
+    public void set(DisplayMode model, double vrTransparency, boolean lightsOn, boolean shadedOn, boolean namesShown,
+                    NavigationKind nav) {
         EventThread.check();
         quiet = true;
         try {
+            shaded.setSelected(shadedOn);
             modelMode.setSelectedItem(model);
             transparency.setValue((int) Math.round(vrTransparency * 100));
             lights.setSelected(lightsOn);
@@ -205,6 +213,7 @@ public final class ViewPane extends JPanel {
         navigation.setEnabled(!ar);
         home.setEnabled(!ar);
         names.setEnabled(!ar);
+        shaded.setEnabled(!ar);
         transparency.setEnabled(!ar);
     }
 
