@@ -324,7 +324,7 @@ class WindowGuiTest {
         assertThat(call(w::messagesText)).as("the recording played to its end").contains("the recording ended");
         Thread.sleep(600); // the status bar's next update
         ArStats st = w.arView().stats();
-        System.out.printf("window: AR on the 60-frame walk: shown %d, dropped %d, fps %.1f, latency median %.0f ms, "
+        System.out.printf("window: AR on the walk: shown %d, dropped %d, fps %.1f, latency median %.0f ms, "
                 + "p95 %.0f ms; states seen %s; last %s%n", st.shown(), st.dropped(), st.fps(), st.latencyMedianMs(),
                 st.latencyP95Ms(), seen, st.state());
         assertThat(seen).as("tracking states seen").contains(TrackingState.TRACKING);
