@@ -79,10 +79,15 @@ class WindowGuiTest {
 
     @BeforeAll
     void open() throws Exception {
-        if (GraphicsEnvironment.isHeadless()) {
+        String display = System.getenv("DISPLAY");
+        if (GraphicsEnvironment.isHeadless() || display == null || display.isBlank()) {
             skipOrFail("no display (run under xvfb-run)");
         }
-        robot = new Robot();
+        try {
+            robot = new Robot();
+        } catch (java.awt.AWTError | java.awt.AWTException | UnsupportedOperationException e) {
+            skipOrFail("no usable display: " + e);
+        }
         robot.setAutoDelay(5);
         dbUrl = FacilityDatabase.fileUrl(tmp.resolve("facility"));
         MainWindow.Options o = new MainWindow.Options(CAMPUS, dbUrl, tmp.resolve("window.properties"));
