@@ -79,6 +79,8 @@ public final class RecordPane extends JPanel {
     public static final String EMPTY_TEXT = "Pick an element: click it, or look at it for 2 s in AR";
 
     private static final DateTimeFormatter WHEN = DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm", Locale.ROOT);
+    /** Inspections and defects shown at most (the newest): a long history stays quick to show. */
+    static final int MAX_SHOWN = 20;
     private static final String CARD_MESSAGE = "message";
     private static final String CARD_RECORD = "record";
 
@@ -91,6 +93,7 @@ public final class RecordPane extends JPanel {
 
     private final List<Consumer<Defect>> defectListeners = new ArrayList<>();
     private final List<Consumer<String>> messageListeners = new ArrayList<>();
+    private final List<Consumer<String>> inspectorListeners = new ArrayList<>();
     /** Steps ticked per element id, for this session (the schema keeps no checklist). */
     private final Map<String, Set<Integer>> ticked = new HashMap<>();
 
@@ -98,16 +101,22 @@ public final class RecordPane extends JPanel {
     private long request;
     private String elementId;
     private transient Vec3 point;
+    /** The record read (buttons act on it) and the record shown whole (once the last slice is built). */
     private transient ElementDetails details;
+    private transient ElementDetails shown;
+    private long displayToken;
+    /** The longest slice of building a record on the event thread (0: one part a slice, for tests). */
+    long sliceNanos = 25_000_000L;
 
-    private final JLabel title = new JLabel(" ");
+    private final JLabel title = Widgets.label(" ");
     private final JLabel subtitle = Widgets.small(" ");
+    private final JLabel picked = Widgets.small(" ");
     private final JPanel banner = new JPanel(new BorderLayout(8, 0));
     private final JTextArea bannerText = Widgets.text("");
     private final CardLayout cards = new CardLayout();
     private final JPanel body = new JPanel(cards);
     private String card = CARD_MESSAGE;
-    private final JLabel messageText = new JLabel();
+    private final javax.swing.JTextPane messageText = new javax.swing.JTextPane();
     private final JProgressBar loading = new JProgressBar();
     private final JButton retry = new JButton("Retry");
     private final Widgets.Column record = new Widgets.Column();
@@ -145,7 +154,11 @@ public final class RecordPane extends JPanel {
         elementId = elementIdOrNull == null || elementIdOrNull.isBlank() ? null : elementIdOrNull.strip();
         point = pickedWorldPointOrNull != null && pickedWorldPointOrNull.isFinite() ? pickedWorldPointOrNull : null;
         details = null;
+        shown = null;
+        displayToken++;
         hideBanner();
+        picked.setText(point == null ? " " : "Picked at " + RecordDialogs.point(point));
+        picked.setVisible(point != null && elementId != null);
         if (elementId == null) {
             title.setText("No element picked");
             subtitle.setText(" ");
@@ -180,6 +193,21 @@ public final class RecordPane extends JPanel {
         inspector = name == null || name.isBlank() ? System.getProperty("user.name", "inspector") : name.strip();
     }
 
+    /** Called on the event thread when a form changes who signs (for the window's settings). */
+    public void onInspectorChanged(Consumer<String> l) {
+        EventThread.check();
+        inspectorListeners.add(Objects.requireNonNull(l, "listener"));
+    }
+
+    private void signedBy(String name) {
+        if (name != null && !name.isBlank() && !name.equals(inspector)) {
+            inspector = name;
+            for (Consumer<String> l : List.copyOf(inspectorListeners)) {
+                l.accept(name);
+            }
+        }
+    }
+
     /** The inspector's name as last entered in a form (for the window's settings). Event thread. */
     public String inspectorName() {
         EventThread.check();
@@ -201,7 +229,7 @@ public final class RecordPane extends JPanel {
     /** The record shown, or empty while loading, before a pick, or when there is none. Event thread. */
     public Optional<ElementDetails> details() {
         EventThread.check();
-        return Optional.ofNullable(details);
+        return Optional.ofNullable(shown);
     }
 
     /** Reads the shown element's record again (another user may have added to it). Event thread. */
@@ -307,6 +335,8 @@ public final class RecordPane extends JPanel {
         head.add(title);
         head.add(Box.createVerticalStrut(2));
         head.add(subtitle);
+        picked.setName("record.picked");
+        head.add(picked);
 
         banner.setName("record.banner");
         bannerText.setName("record.error");
@@ -328,7 +358,10 @@ public final class RecordPane extends JPanel {
         JPanel msg = new JPanel(new GridBagLayout());
         msg.setOpaque(false);
         messageText.setName("record.message");
-        messageText.setHorizontalAlignment(SwingConstants.CENTER);
+        messageText.setEditable(false);
+        messageText.setOpaque(false);
+        messageText.setBorder(BorderFactory.createEmptyBorder());
+        messageText.setFont(UIManager.getFont("Label.font"));
         messageText.setForeground(Widgets.secondary());
         loading.setName("record.loading");
         loading.setIndeterminate(true);
@@ -338,7 +371,10 @@ public final class RecordPane extends JPanel {
         GridBagConstraints c = new GridBagConstraints();
         c.gridx = 0;
         c.insets = new Insets(4, 8, 4, 8);
-        msg.add(messageText, c);
+        GridBagConstraints wide = (GridBagConstraints) c.clone();
+        wide.fill = GridBagConstraints.HORIZONTAL;
+        wide.weightx = 1;
+        msg.add(messageText, wide);
         msg.add(loading, c);
         msg.add(retry, c);
         body.add(msg, CARD_MESSAGE);
@@ -378,8 +414,14 @@ public final class RecordPane extends JPanel {
     }
 
     private void message(String text, boolean isLoading, boolean canRetry) {
-        messageText.setText("<html><div style='text-align:center'>" + escape(text) + "</div></html>");
         messageText.putClientProperty("plainText", text);
+        messageText.setText(text);
+        javax.swing.text.StyledDocument doc = messageText.getStyledDocument();
+        javax.swing.text.SimpleAttributeSet centre = new javax.swing.text.SimpleAttributeSet();
+        javax.swing.text.StyleConstants.setAlignment(centre, javax.swing.text.StyleConstants.ALIGN_CENTER);
+        doc.setParagraphAttributes(0, doc.getLength(), centre, false);
+        // wrapped text knows its height once it has its width: lay out again after this pass
+        EventThread.run(body::revalidate);
         loading.setVisible(isLoading);
         retry.setVisible(canRetry);
         cards.show(body, CARD_MESSAGE);
@@ -443,24 +485,48 @@ public final class RecordPane extends JPanel {
         subtitle.setText(sub.toString());
 
         int scroll = recordScroll.getVerticalScrollBar().getValue();
-        boolean same = record.getClientProperty("element") != null && record.getClientProperty("element").equals(e.id());
+        boolean same = e.id().equals(record.getClientProperty("element"));
         record.removeAll();
         record.putClientProperty("element", e.id());
+        List<Runnable> parts = new ArrayList<>();
         if (d.room() != null) {
-            roomSection(d.room());
+            parts.add(() -> roomSection(d.room()));
         }
-        attributesSection(e);
-        documentsSection(d.documents());
-        instructionsSection(e.id(), d.instructions());
-        inspectionsSection(d.inspections());
-        defectsSection(d.defects());
-        record.add(Box.createVerticalGlue());
-        record.revalidate();
-        record.repaint();
+        parts.add(() -> attributesSection(e, d.room()));
+        parts.add(() -> documentsSection(d.documents()));
+        parts.add(() -> instructionsSection(e.id(), d.instructions()));
+        inspectionsSection(parts, d.inspections());
+        defectsSection(parts, d.defects());
         cards.show(body, CARD_RECORD);
         card = CARD_RECORD;
         int keep = same ? scroll : 0;
-        EventThread.run(() -> recordScroll.getVerticalScrollBar().setValue(keep));
+        long token = ++displayToken;
+        // built in slices of at most sliceNanos, each its own event, so that a long record
+        // never holds the event thread (it is shown as it is built)
+        Runnable slice = new Runnable() {
+            int next;
+
+            @Override
+            public void run() {
+                if (token != displayToken) {
+                    return; // another record (or the empty state) was asked for meanwhile
+                }
+                long start = System.nanoTime();
+                do {
+                    parts.get(next++).run();
+                } while (next < parts.size() && System.nanoTime() - start < sliceNanos);
+                record.revalidate();
+                record.repaint();
+                if (next < parts.size()) {
+                    java.awt.EventQueue.invokeLater(this);
+                } else {
+                    record.add(Box.createVerticalGlue());
+                    shown = d;
+                    java.awt.EventQueue.invokeLater(() -> recordScroll.getVerticalScrollBar().setValue(keep));
+                }
+            }
+        };
+        slice.run();
     }
 
     private void roomSection(Room r) {
@@ -479,8 +545,12 @@ public final class RecordPane extends JPanel {
         record.add(g.panel);
     }
 
-    private void attributesSection(Records.Element e) {
+    private void attributesSection(Records.Element e, Room room) {
         Map<String, String> a = new java.util.LinkedHashMap<>(e.attributes());
+        if (room != null) { // what the room's own rows show already
+            a.remove("number", room.number());
+            a.remove("use", room.name());
+        }
         if (a.isEmpty()) {
             return;
         }
@@ -496,8 +566,8 @@ public final class RecordPane extends JPanel {
     static String attributeLabel(String key) {
         String unit = null;
         String k = key;
-        for (String[] u : new String[][] {{"_m2", "m\u00b2"}, {"_m3", "m\u00b3"}, {"_mm", "mm"}, {"_m", "m"},
-                {"_pa", "Pa"}, {"_kw", "kW"}, {"_ls", "l/s"}}) {
+        for (String[] u : new String[][] {{"_l_s", "l/s"}, {"_m3_h", "m\u00b3/h"}, {"_m2", "m\u00b2"}, {"_m3", "m\u00b3"},
+                {"_mm", "mm"}, {"_kg", "kg"}, {"_m", "m"}, {"_pa", "Pa"}, {"_kw", "kW"}}) {
             if (k.toLowerCase(Locale.ROOT).endsWith(u[0]) && k.length() > u[0].length()) {
                 unit = u[1];
                 k = k.substring(0, k.length() - u[0].length());
@@ -515,13 +585,13 @@ public final class RecordPane extends JPanel {
         record.add(Widgets.heading("Documents", count(docs.size())));
         JPanel list = column("record.documents");
         for (Document doc : docs) {
-            JPanel row = new JPanel(new BorderLayout(8, 0));
+            JPanel row = new Widgets.Row(new BorderLayout(8, 0));
             row.setOpaque(false);
             row.setBorder(BorderFactory.createEmptyBorder(3, 0, 3, 0));
-            JPanel text = new JPanel();
+            JPanel text = new Widgets.Row(null);
             text.setLayout(new BoxLayout(text, BoxLayout.Y_AXIS));
             text.setOpaque(false);
-            JTextArea t = Widgets.text(doc.title());
+            WrapText t = new WrapText(doc.title());
             text.add(t);
             String where = doc.stored() ? "stored file " + (doc.fileName() == null ? "" : doc.fileName())
                     : doc.link() == null ? "" : doc.link();
@@ -551,7 +621,7 @@ public final class RecordPane extends JPanel {
         record.add(head);
         JPanel list = column("record.instructions");
         for (Instruction s : steps) {
-            JPanel row = new JPanel(new BorderLayout(4, 0));
+            JPanel row = new Widgets.Row(new BorderLayout(4, 0));
             row.setOpaque(false);
             row.setBorder(BorderFactory.createEmptyBorder(2, 0, 2, 0));
             JCheckBox box = new JCheckBox();
@@ -560,7 +630,7 @@ public final class RecordPane extends JPanel {
             box.getAccessibleContext().setAccessibleName(s.step() + ". " + s.text());
             box.setOpaque(false);
             box.setVerticalAlignment(SwingConstants.TOP);
-            JTextArea t = Widgets.text(s.step() + ". " + s.text());
+            WrapText t = new WrapText(s.step() + ". " + s.text());
             t.setName("record.step." + s.step() + ".text");
             t.setCursor(Cursor.getPredefinedCursor(Cursor.HAND_CURSOR));
             Runnable mark = () -> {
@@ -578,9 +648,7 @@ public final class RecordPane extends JPanel {
             t.addMouseListener(new MouseAdapter() {
                 @Override
                 public void mouseClicked(MouseEvent ev) {
-                    if (t.getSelectedText() == null) {
-                        box.doClick();
-                    }
+                    box.doClick();
                 }
             });
             JPanel boxCell = new JPanel(new BorderLayout());
@@ -611,32 +679,47 @@ public final class RecordPane extends JPanel {
         return null;
     }
 
-    private void inspectionsSection(List<Inspection> list) {
-        record.add(Widgets.heading("Inspections", count(list.size())));
+    private void inspectionsSection(List<Runnable> parts, List<Inspection> list) {
         JPanel col = column("record.inspections");
-        if (list.isEmpty()) {
-            col.add(Widgets.small("None recorded yet: Add note records one."));
+        parts.add(() -> {
+            record.add(Widgets.heading("Inspections", count(list.size())));
+            if (list.isEmpty()) {
+                col.add(Widgets.small("None recorded yet: Add note records one."));
+            }
+            record.add(col);
+        });
+        for (Inspection i : list.subList(0, Math.min(list.size(), MAX_SHOWN))) { // newest first, as the database returns them
+            parts.add(() -> {
+                JPanel entry = column(null);
+                entry.setBorder(BorderFactory.createEmptyBorder(3, 0, 5, 0));
+                entry.add(Widgets.small(when(i.at()) + "  \u00b7  " + i.inspector()));
+                entry.add(new WrapText(i.note()));
+                col.add(entry);
+            });
         }
-        for (Inspection i : list) { // newest first, as the database returns them
-            JPanel entry = column(null);
-            entry.setBorder(BorderFactory.createEmptyBorder(3, 0, 5, 0));
-            entry.add(Widgets.small(when(i.at()) + "  \u00b7  " + i.inspector()));
-            entry.add(Widgets.text(i.note()));
-            col.add(entry);
-        }
-        record.add(col);
+        parts.add(() -> older(col, list.size(), "inspections"));
     }
 
-    private void defectsSection(List<Defect> list) {
-        record.add(Widgets.heading("Defects", count(list.size())));
+    private void defectsSection(List<Runnable> parts, List<Defect> list) {
         JPanel col = column("record.defects");
-        if (list.isEmpty()) {
-            col.add(Widgets.small("None recorded."));
+        parts.add(() -> {
+            record.add(Widgets.heading("Defects", count(list.size())));
+            if (list.isEmpty()) {
+                col.add(Widgets.small("None recorded."));
+            }
+            record.add(col);
+        });
+        for (Defect x : list.subList(0, Math.min(list.size(), MAX_SHOWN))) {
+            parts.add(() -> defectEntry(col, x));
         }
-        for (Defect x : list) {
+        parts.add(() -> older(col, list.size(), "defects"));
+    }
+
+    private void defectEntry(JPanel col, Defect x) {
+        {
             JPanel entry = column(null);
             entry.setBorder(BorderFactory.createEmptyBorder(3, 0, 5, 0));
-            JPanel line = new JPanel(new FlowLayout(FlowLayout.LEFT, 0, 0));
+            JPanel line = new Widgets.Row(new FlowLayout(FlowLayout.LEFT, 0, 0));
             line.setOpaque(false);
             Widgets.Chip sev = new Widgets.Chip(x.severity(), Widgets.severityColour(x.severity()));
             line.add(sev);
@@ -644,11 +727,17 @@ public final class RecordPane extends JPanel {
             line.add(Widgets.small(when(x.at()) + "  \u00b7  " + x.author()));
             entry.add(Widgets.fullWidth(line));
             entry.add(Box.createVerticalStrut(2));
-            entry.add(Widgets.text(x.note()));
+            entry.add(new WrapText(x.note()));
             entry.add(Widgets.small(RecordDialogs.point(x.point())));
             col.add(entry);
         }
-        record.add(col);
+    }
+
+    private static void older(JPanel col, int n, String what) {
+        if (n > MAX_SHOWN) {
+            col.add(Widgets.small("and " + (n - MAX_SHOWN) + " older " + what + " (the newest " + MAX_SHOWN
+                    + " are shown; 'indoorar element show' lists them all)"));
+        }
     }
 
     private String when(OffsetDateTime t) {
@@ -660,7 +749,7 @@ public final class RecordPane extends JPanel {
     }
 
     private static JPanel column(String name) {
-        JPanel p = new JPanel();
+        JPanel p = new Widgets.Row(null);
         p.setLayout(new BoxLayout(p, BoxLayout.Y_AXIS));
         p.setOpaque(false);
         p.setAlignmentX(LEFT_ALIGNMENT);
@@ -671,7 +760,7 @@ public final class RecordPane extends JPanel {
     }
 
     private static JComponent value(String name, String text) {
-        JTextArea v = Widgets.text(text == null || text.isBlank() ? "\u2014" : text);
+        WrapText v = new WrapText(text == null || text.isBlank() ? "\u2014" : text);
         if (name != null) {
             v.setName(name);
         }
@@ -684,7 +773,7 @@ public final class RecordPane extends JPanel {
 
     /** Label/value rows, the labels in a column of their own. */
     private static final class Grid {
-        final JPanel panel = new JPanel(new GridBagLayout());
+        final JPanel panel = new Widgets.Row(new GridBagLayout());
         int row;
 
         Grid(String name) {
@@ -699,7 +788,7 @@ public final class RecordPane extends JPanel {
             l.gridy = row;
             l.anchor = GridBagConstraints.NORTHWEST;
             l.insets = new Insets(2, 0, 2, 12);
-            JLabel k = new JLabel(label);
+            JLabel k = Widgets.label(label);
             k.setForeground(Widgets.secondary());
             panel.add(k, l);
             GridBagConstraints c = new GridBagConstraints();
@@ -731,7 +820,7 @@ public final class RecordPane extends JPanel {
         if (n.isEmpty()) {
             return;
         }
-        inspector = n.get().inspector();
+        signedBy(n.get().inspector());
         saving("Saving the note\u2026");
         submit("saving a note on " + id, () -> {
             Inspection i = db.addInspection(id, n.get().inspector(), n.get().text());
@@ -760,7 +849,7 @@ public final class RecordPane extends JPanel {
         if (in.isEmpty()) {
             return;
         }
-        inspector = in.get().author();
+        signedBy(in.get().author());
         saving("Saving the defect\u2026");
         submit("saving a defect of " + id, () -> {
             Defect x = db.addDefect(id, at, in.get().severity(), in.get().note(), in.get().author());
