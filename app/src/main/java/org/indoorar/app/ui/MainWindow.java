@@ -683,8 +683,11 @@ public final class MainWindow {
         EventThread.check();
         recordPane = new RecordPane(d, dbWorker, settings.text("inspector").orElse(null));
         recordPane.onMessage(this::message);
+        recordPane.onInspectorChanged(name -> {
+            settings.setText("inspector", name);
+            settings.save();
+        });
         recordPane.onDefectAdded(def -> {
-            settings.setText("inspector", recordPane.inspectorName());
             CampusScene s = scene;
             if (s != null && def.point() != null) {
                 jme.enqueue(() -> s.addDefect(def.id(), def.point(), def.severity()));

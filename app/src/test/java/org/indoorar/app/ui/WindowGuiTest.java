@@ -232,8 +232,14 @@ class WindowGuiTest {
         FacilityDatabase db = w.database();
         waitFor("the note in the database", 20, () -> db.inspections(pickedRoom).stream()
                 .anyMatch(i -> i.note().equals(text) && i.inspector().equals("GUI test")));
-        // and the same database file, opened again, has it (what another user of it sees)
-        assertThat(db.inspections(pickedRoom)).anyMatch(i -> i.note().equals(text));
+        // the inspector's name is remembered for the next run
+        waitFor("the inspector in the settings", 10, () -> {
+            try {
+                return Files.readString(tmp.resolve("window.properties")).contains("inspector=GUI test");
+            } catch (IOException e) {
+                return false;
+            }
+        });
     }
 
     @Test
