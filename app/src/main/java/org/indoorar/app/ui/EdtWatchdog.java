@@ -33,6 +33,7 @@ public final class EdtWatchdog implements AutoCloseable {
     private final Thread thread;
     private volatile boolean running = true;
     private volatile double maxMs;
+    private volatile double maxBusyMs;
     private volatile double lastMs;
     private volatile long probes;
     private double minuteMax;
@@ -55,7 +56,11 @@ public final class EdtWatchdog implements AutoCloseable {
     }
 
     private void loop() {
+        java.lang.management.ThreadMXBean mx = java.lang.management.ManagementFactory.getThreadMXBean();
+        boolean cpu = mx.isCurrentThreadCpuTimeSupported() && mx.isThreadCpuTimeSupported();
         while (running) {
+            Thread probed = edt;
+            long cpu0 = cpu && probed != null ? mx.getThreadCpuTime(probed.getId()) : -1;
             long posted = System.nanoTime();
             CountDownLatch ran = new CountDownLatch(1);
             EventQueue.invokeLater(() -> {
@@ -76,7 +81,9 @@ public final class EdtWatchdog implements AutoCloseable {
                         LOG.debug("the event thread has not answered for {} ms; it is at: {}", waited, where(edt));
                     }
                 }
-                record((System.nanoTime() - posted) / 1e6);
+                double wall = (System.nanoTime() - posted) / 1e6;
+                long cpu1 = cpu0 >= 0 && probed == edt ? mx.getThreadCpuTime(probed.getId()) : -1;
+                record(wall, cpu0 >= 0 && cpu1 >= 0 ? Math.min(wall, (cpu1 - cpu0) / 1e6) : Double.NaN);
                 Thread.sleep(periodMs);
             } catch (InterruptedException e) {
                 return;
@@ -97,11 +104,14 @@ public final class EdtWatchdog implements AutoCloseable {
         return b.toString();
     }
 
-    private synchronized void record(double ms) {
+    private synchronized void record(double ms, double busy) {
         lastMs = ms;
         probes++;
         if (ms > maxMs) {
             maxMs = ms;
+        }
+        if (busy > maxBusyMs) {
+            maxBusyMs = busy;
         }
         if (ms > LIMIT_MS) {
             LOG.debug("event thread stalled {} ms (goal: at most {} ms)", format(ms), format(LIMIT_MS));
@@ -120,6 +130,15 @@ public final class EdtWatchdog implements AutoCloseable {
         return maxMs;
     }
 
+    /**
+     * Of the longest stalls, the most the event thread itself worked (its CPU time while a probe
+     * waited), milliseconds; the rest of a stall is waiting: for a lock, or for a CPU on a busy
+     * machine. NaN where the JVM does not measure thread CPU time.
+     */
+    public double maxBusyMs() {
+        return maxBusyMs;
+    }
+
     /** The last probe's delay, milliseconds. */
     public double lastStallMs() {
         return lastMs;
@@ -133,12 +152,14 @@ public final class EdtWatchdog implements AutoCloseable {
     /** Forgets the stalls seen so far (to measure one stretch: a load, a run of AR). */
     public synchronized void reset() {
         maxMs = 0;
+        maxBusyMs = 0;
         probes = 0;
     }
 
     /** A one-line summary for the log: "event thread: longest stall 12.3 ms over 456 probes". */
     public String summary() {
-        return "event thread: longest stall " + format(maxMs) + " ms over " + probes + " probes";
+        return "event thread: longest stall " + format(maxMs) + " ms (of which at most " + format(maxBusyMs)
+                + " ms its own work) over " + probes + " probes";
     }
 
     private static String format(double ms) {

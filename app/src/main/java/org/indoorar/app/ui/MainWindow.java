@@ -155,6 +155,8 @@ public final class MainWindow {
     private volatile FacilityDatabase db;
     private volatile CompletableFuture<FacilityDatabase> dbOpening;
     private volatile double loadStallMs = Double.NaN;
+    private volatile double loadBusyMs = Double.NaN;
+    private volatile double arBusyMs = Double.NaN;
     private volatile double loadSeconds = Double.NaN;
     private volatile double arStallMs = Double.NaN;
 
@@ -617,6 +619,7 @@ public final class MainWindow {
         progress.setVisible(false);
         cancel.setVisible(false);
         loadStallMs = watchdog.maxStallMs();
+        loadBusyMs = watchdog.maxBusyMs();
         if (err != null) {
             Throwable t = ErrorDialogs.unwrap(err);
             statusText.setText(campus == null ? "no campus" : campus.name());
@@ -637,9 +640,9 @@ public final class MainWindow {
         settings.save();
         refreshRecent();
         trackingPane.showMode(false, true, null);
-        String stall = String.format(Locale.ROOT, "%.0f", loadStallMs);
         message(String.format(Locale.ROOT, "opened %s in %.1f s: %d models, %d markers (event thread's longest stall "
-                + "during the load: %s ms)", campus.name(), seconds, s.campus().models().size(), s.library().size(), stall));
+                + "during the load: %.0f ms, at most %.0f ms of it its own work)", campus.name(), seconds,
+                s.campus().models().size(), s.library().size(), loadStallMs, loadBusyMs));
         LOG.info("campus {} loaded in {} s; {}", campus.name(), String.format(Locale.ROOT, "%.2f", seconds),
                 watchdog.summary());
         if (recordPane != null) {
@@ -942,9 +945,11 @@ public final class MainWindow {
         boolean was = ar;
         ar = false;
         arStallMs = watchdog.maxStallMs();
+        arBusyMs = watchdog.maxBusyMs();
         if (was) {
             LOG.info("AR stopped; {}", watchdog.summary());
-            message(String.format(Locale.ROOT, "AR stopped (event thread's longest stall during AR: %.0f ms)", arStallMs));
+            message(String.format(Locale.ROOT, "AR stopped (event thread's longest stall during AR: %.0f ms, at most %.0f ms"
+                    + " of it its own work)", arStallMs, arBusyMs));
         }
         if (ses != null) {
             loadWorker.execute(ses::close);
@@ -1170,6 +1175,15 @@ public final class MainWindow {
 
     public double arStallMs() {
         return arStallMs;
+    }
+
+    /** Of those stalls, the most the event thread worked itself (CPU time), ms (NaN before). */
+    public double loadBusyMs() {
+        return loadBusyMs;
+    }
+
+    public double arBusyMs() {
+        return arBusyMs;
     }
 
     public double loadSeconds() {

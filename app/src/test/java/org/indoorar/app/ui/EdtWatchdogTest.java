@@ -19,9 +19,18 @@ class EdtWatchdogTest {
             waitForProbes(w, 10);
             assertThat(w.maxStallMs()).as("stall measured, ms").isGreaterThanOrEqualTo(250).isLessThan(2000);
             assertThat(quiet).as("before the stall, ms").isLessThan(w.maxStallMs());
+            // a sleep is a stall of waiting, not of work: the event thread's own CPU time in it is small
+            assertThat(w.maxBusyMs()).as("of it, the event thread's own work, ms").isLessThan(100);
             assertThat(w.summary()).startsWith("event thread: longest stall ");
             w.reset();
             assertThat(w.maxStallMs()).isZero();
+            assertThat(w.maxBusyMs()).isZero();
+            // a stall of work: the event thread computes until it has used 400 ms of CPU (the probe that sees it
+            // is posted a little after the work began: the watchdog's pause between probes)
+            EventQueue.invokeAndWait(() -> spin(400));
+            waitForProbes(w, 10);
+            assertThat(w.maxBusyMs()).as("work measured, ms").isGreaterThanOrEqualTo(250).isLessThanOrEqualTo(420);
+            assertThat(w.maxStallMs()).isGreaterThanOrEqualTo(w.maxBusyMs());
         }
     }
 
@@ -38,6 +47,19 @@ class EdtWatchdogTest {
             Thread.sleep(5);
         }
         assertThat(w.probes()).isGreaterThanOrEqualTo(start + n);
+    }
+
+    /** Keeps the calling thread computing until it has used {@code cpuMs} of CPU time. */
+    static long spin(long cpuMs) {
+        java.lang.management.ThreadMXBean mx = java.lang.management.ManagementFactory.getThreadMXBean();
+        long start = mx.getCurrentThreadCpuTime();
+        long x = 0;
+        while (mx.getCurrentThreadCpuTime() - start < cpuMs * 1_000_000L) {
+            for (int i = 0; i < 10_000; i++) {
+                x += i * 31L ^ x;
+            }
+        }
+        return x;
     }
 
     private static void sleep(long ms) {

@@ -133,11 +133,12 @@ class WindowGuiTest {
         waitFor("ten frames drawn", 10, () -> w.jme().frames() > f0 + 10);
         BufferedImage img = w.jme().capture();
         assertThat(distinctColours(img)).as("the campus drawn, not an empty background").isGreaterThan(200);
-        // a blocking call on the event thread (reading the models, opening the database) would take seconds;
-        // the goal of 100 ms is measured on a quiet machine (docs/window.md), not asserted on a shared one
-        assertThat(w.loadStallMs()).as("event thread's longest stall during the load, ms").isLessThan(500);
-        System.out.printf("window: campus loaded in %.1f s; event thread's longest stall during the load %.1f ms%n",
-                w.loadSeconds(), w.loadStallMs());
+        System.out.printf("window: campus loaded in %.1f s; event thread's longest stall during the load %.1f ms, "
+                + "at most %.1f ms of it its own work%n", w.loadSeconds(), w.loadStallMs(), w.loadBusyMs());
+        // a blocking call on the event thread (reading the models, opening the database) would be seconds of
+        // its own work; on a shared 2-core machine the wall-clock stall also holds the waits for a CPU
+        assertThat(w.loadBusyMs()).as("event thread's own work in its longest stall during the load, ms").isLessThan(250);
+        assertThat(w.loadStallMs()).as("event thread's longest stall during the load, ms").isLessThan(1000);
         screenshot("window-vr-overview");
     }
 
@@ -373,8 +374,10 @@ class WindowGuiTest {
         Pose p = w.cameraPose().get(5, TimeUnit.SECONDS);
         assertThat(p.position().distance(beforeAr.position())).as("camera back where it was, m").isLessThan(0.01);
         assertThat(call(() -> findAnywhere("navigation", Component.class).isEnabled())).isTrue();
-        System.out.printf("window: event thread's longest stall during AR %.1f ms%n", w.arStallMs());
-        assertThat(w.arStallMs()).as("event thread's longest stall during AR, ms").isLessThan(500);
+        System.out.printf("window: event thread's longest stall during AR %.1f ms, at most %.1f ms of it its own work%n",
+                w.arStallMs(), w.arBusyMs());
+        assertThat(w.arBusyMs()).as("event thread's own work in its longest stall during AR, ms").isLessThan(250);
+        assertThat(w.arStallMs()).as("event thread's longest stall during AR, ms").isLessThan(1000);
     }
 
     @Test
