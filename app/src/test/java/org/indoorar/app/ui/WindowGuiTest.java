@@ -139,7 +139,33 @@ class WindowGuiTest {
         // its own work; on a shared 2-core machine the wall-clock stall also holds the waits for a CPU
         assertThat(w.loadBusyMs()).as("event thread's own work in its longest stall during the load, ms").isLessThan(250);
         assertThat(w.loadStallMs()).as("event thread's longest stall during the load, ms").isLessThan(1000);
+        // the status bar's fields show their whole text in the window (its "No tracking" was cut to "No track...")
+        List<String> cut = call(() -> clippedLabels(w.frame().getContentPane()));
+        assertThat(cut).as("labels whose text the window cuts").isEmpty();
         screenshot("window-vr-overview");
+    }
+
+    /** Visible labels of the status bar whose text does not fit their bounds, as JLabel would elide it. */
+    private static List<String> clippedLabels(Container root) {
+        List<String> out = new java.util.ArrayList<>();
+        for (Component c : root.getComponents()) {
+            if (c instanceof JLabel l && l.isShowing() && l.getName() != null && l.getName().startsWith("status.")
+                    && l.getText() != null && !l.getText().isEmpty()) {
+                java.awt.Insets in = l.getInsets();
+                Rectangle view = new Rectangle(in.left, in.top, l.getWidth() - in.left - in.right,
+                        l.getHeight() - in.top - in.bottom);
+                String shown = javax.swing.SwingUtilities.layoutCompoundLabel(l, l.getFontMetrics(l.getFont()), l.getText(),
+                        l.getIcon(), l.getVerticalAlignment(), l.getHorizontalAlignment(), l.getVerticalTextPosition(),
+                        l.getHorizontalTextPosition(), view, new Rectangle(), new Rectangle(), l.getIconTextGap());
+                if (!shown.equals(l.getText())) {
+                    out.add(l.getName() + ": \"" + l.getText() + "\" shown as \"" + shown + "\"");
+                }
+            }
+            if (c instanceof Container k) {
+                out.addAll(clippedLabels(k));
+            }
+        }
+        return out;
     }
 
     @Test
