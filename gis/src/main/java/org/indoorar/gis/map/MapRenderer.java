@@ -13,7 +13,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 import javax.imageio.ImageIO;
 import org.locationtech.jts.algorithm.Orientation;
 import org.locationtech.jts.geom.CoordinateSequence;
@@ -304,21 +303,8 @@ public final class MapRenderer {
         g.draw(dot);
     }
 
-    /** A bar of a round length (1, 2 or 5 times a power of ten metres) about a fifth of the width. */
-    static double scaleBarMetres(MapView view) {
-        double target = view.width() / 5.0 * view.metresPerPixel();
-        double pow = Math.pow(10, Math.floor(Math.log10(target)));
-        double best = pow;
-        for (double m : new double[] {1, 2, 5, 10}) {
-            if (m * pow <= target) {
-                best = m * pow;
-            }
-        }
-        return best;
-    }
-
     private static void drawScaleBar(Graphics2D g, MapView view) {
-        double metres = scaleBarMetres(view);
+        double metres = MapDecorations.scaleBarMetres(view);
         double px = metres / view.metresPerPixel();
         int x0 = 16;
         int y0 = view.height() - 18;
@@ -330,40 +316,23 @@ public final class MapRenderer {
         g.draw(new java.awt.geom.Line2D.Double(x0, y0 - 6, x0, y0 + 3));
         g.draw(new java.awt.geom.Line2D.Double(x0 + px, y0 - 6, x0 + px, y0 + 3));
         g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 12));
-        String label = metres >= 1000 ? fmt(metres / 1000) + " km" : fmt(metres) + " m";
+        String label = MapDecorations.lengthLabel(metres);
         g.drawString(label, x0 + 2, y0 - 9);
     }
 
     private static void drawNorthArrow(Graphics2D g, MapView view) {
         double cx = view.width() - 30;
         double cy = 44;
-        double a = Math.toRadians(-view.rotationDeg());
-        double dx = Math.sin(a);
-        double dy = -Math.cos(a);
         double len = 18;
-        double w = 8;
+        MapDecorations.Needle needle = MapDecorations.northNeedle(view, cx, cy, len, 8);
         g.setColor(new Color(255, 255, 255, 200));
         g.fill(new Ellipse2D.Double(cx - 26, cy - 26, 52, 52));
-        Path2D.Double north = new Path2D.Double();
-        north.moveTo(cx + dx * len, cy + dy * len);
-        north.lineTo(cx - dy * w, cy + dx * w);
-        north.lineTo(cx + dy * w, cy - dx * w);
-        north.closePath();
-        Path2D.Double south = new Path2D.Double();
-        south.moveTo(cx - dx * len, cy - dy * len);
-        south.lineTo(cx - dy * w, cy + dx * w);
-        south.lineTo(cx + dy * w, cy - dx * w);
-        south.closePath();
         g.setColor(Color.BLACK);
-        g.fill(north);
+        g.fill(needle.north());
         g.setColor(Color.GRAY);
-        g.fill(south);
+        g.fill(needle.south());
         g.setColor(Color.BLACK);
         g.setFont(new Font(Font.SANS_SERIF, Font.BOLD, 12));
-        g.drawString("N", (float) (cx + dx * (len + 9) - 4), (float) (cy + dy * (len + 9) + 5));
-    }
-
-    private static String fmt(double v) {
-        return v == Math.rint(v) ? String.valueOf((long) v) : String.format(Locale.ROOT, "%.1f", v);
+        g.drawString("N", (float) (cx + needle.dx() * (len + 9) - 4), (float) (cy + needle.dy() * (len + 9) + 5));
     }
 }

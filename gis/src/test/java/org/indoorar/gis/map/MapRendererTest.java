@@ -148,8 +148,22 @@ class MapRendererTest {
 
     @Test
     void scaleBarIsARoundLength() {
-        assertThat(MapRenderer.scaleBarMetres(new MapView(E, N, 0.5, 0, 1000, 800))).isEqualTo(100.0);
-        assertThat(MapRenderer.scaleBarMetres(new MapView(E, N, 2.7, 0, 1000, 800))).isEqualTo(500.0);
-        assertThat(MapRenderer.scaleBarMetres(new MapView(E, N, 0.013, 0, 1000, 800))).isEqualTo(2.0);
+        assertThat(MapDecorations.scaleBarMetres(new MapView(E, N, 0.5, 0, 1000, 800))).isEqualTo(100.0);
+        assertThat(MapDecorations.scaleBarMetres(new MapView(E, N, 2.7, 0, 1000, 800))).isEqualTo(500.0);
+        assertThat(MapDecorations.scaleBarMetres(new MapView(E, N, 0.013, 0, 1000, 800))).isEqualTo(2.0);
+    }
+
+    @Test
+    void theBarsLabelAndTheNeedlePointingToTheViewsNorth() {
+        assertThat(MapDecorations.lengthLabel(100)).isEqualTo("100 m");
+        assertThat(MapDecorations.lengthLabel(2500)).isEqualTo("2.5 km");
+        assertThat(MapDecorations.lengthLabel(0.5)).isEqualTo("0.5 m");
+        // north up: the tip straight above the centre; the view turned 90 degrees (heading east up): north to the left
+        MapDecorations.Needle up = MapDecorations.northNeedle(new MapView(E, N, 1, 0, 200, 200), 100, 100, 10, 4);
+        assertThat(up.north().getBounds2D().getMinY()).isCloseTo(90, org.assertj.core.data.Offset.offset(1e-9));
+        assertThat(up.south().getBounds2D().getMaxY()).isCloseTo(110, org.assertj.core.data.Offset.offset(1e-9));
+        MapDecorations.Needle turned = MapDecorations.northNeedle(new MapView(E, N, 1, 90, 200, 200), 100, 100, 10, 4);
+        assertThat(turned.dx()).isCloseTo(-1, org.assertj.core.data.Offset.offset(1e-9));
+        assertThat(turned.north().getBounds2D().getMinX()).isCloseTo(90, org.assertj.core.data.Offset.offset(1e-9));
     }
 }

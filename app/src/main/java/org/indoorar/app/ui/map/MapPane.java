@@ -42,6 +42,7 @@ import javax.swing.JToggleButton;
 import javax.swing.JToolBar;
 import org.indoorar.app.ui.EventThread;
 import org.indoorar.common.geom.Vec3;
+import org.indoorar.gis.map.MapDecorations;
 import org.indoorar.gis.map.MapNavigation;
 import org.indoorar.gis.map.MapOrientation;
 import org.indoorar.gis.map.MapRenderer;
@@ -1000,14 +1001,7 @@ public final class MapPane extends JPanel {
     }
 
     private void drawScaleBar(Graphics2D g, MapView v) {
-        double target = v.width() / 5.0 * v.metresPerPixel();
-        double pow = Math.pow(10, Math.floor(Math.log10(target)));
-        double metres = pow;
-        for (double m : new double[] {1, 2, 5, 10}) {
-            if (m * pow <= target) {
-                metres = m * pow;
-            }
-        }
+        double metres = MapDecorations.scaleBarMetres(v);
         double px = metres / v.metresPerPixel();
         int x0 = 14;
         int y0 = v.height() - 14;
@@ -1019,30 +1013,20 @@ public final class MapPane extends JPanel {
         g.draw(new Line2D.Double(x0, y0 - 5, x0, y0 + 2));
         g.draw(new Line2D.Double(x0 + px, y0 - 5, x0 + px, y0 + 2));
         g.setFont(getFont().deriveFont(Font.PLAIN, 11f));
-        String label = metres >= 1000 ? num(metres / 1000) + " km" : num(metres) + " m";
+        String label = MapDecorations.lengthLabel(metres);
         g.drawString(label, x0 + 2, y0 - 8);
     }
 
     private void drawNorthArrow(Graphics2D g, MapView v) {
         double cx = v.width() - 34;
         double cy = 40;
-        double a = Math.toRadians(-v.rotationDeg());
-        double dx = Math.sin(a);
-        double dy = -Math.cos(a);
-        double len = 14;
-        double w = 6;
+        MapDecorations.Needle needle = MapDecorations.northNeedle(v, cx, cy, 14, 6);
+        Path2D.Double north = needle.north();
+        Path2D.Double south = needle.south();
+        double dx = needle.dx();
+        double dy = needle.dy();
         g.setColor(new Color(255, 255, 255, 210));
         g.fill(new Ellipse2D.Double(cx - 20, cy - 20, 40, 40));
-        Path2D.Double north = new Path2D.Double();
-        north.moveTo(cx + dx * len, cy + dy * len);
-        north.lineTo(cx - dy * w, cy + dx * w);
-        north.lineTo(cx + dy * w, cy - dx * w);
-        north.closePath();
-        Path2D.Double south = new Path2D.Double();
-        south.moveTo(cx - dx * len, cy - dy * len);
-        south.lineTo(cx - dy * w, cy + dx * w);
-        south.lineTo(cx + dy * w, cy - dx * w);
-        south.closePath();
         g.setColor(new Color(0xC6, 0x28, 0x28));
         g.fill(north);
         g.setColor(new Color(0x9E, 0x9E, 0x9E));
@@ -1077,9 +1061,5 @@ public final class MapPane extends JPanel {
         g.fill(new java.awt.geom.RoundRectangle2D.Double(x - 6, y - fm.getAscent() - 4, w + 12, fm.getHeight() + 6, 6, 6));
         g.setColor(new Color(0x33, 0x33, 0x33));
         g.drawString(s, x, y);
-    }
-
-    private static String num(double v) {
-        return v == Math.rint(v) ? String.valueOf((long) v) : String.format(Locale.ROOT, "%.1f", v);
     }
 }
