@@ -137,6 +137,7 @@ public final class MainWindow {
     // event thread
     private Campus campus;
     private RecordPane recordPane;
+    private ControlPanes controlPanes;
     private AtomicBoolean loadCancel;
     private boolean loading;
     private boolean ar;
@@ -219,6 +220,7 @@ public final class MainWindow {
         controlTabs.addTab("Tracking", trackingPane);
         controlTabs.addTab("View", viewPane);
         controlTabs.addTab("Record", recordSlot);
+        addControlPanes();
         controlTabs.setPreferredSize(new Dimension(380, 600));
         controlTabs.setMinimumSize(new Dimension(300, 200));
 
@@ -245,6 +247,7 @@ public final class MainWindow {
         cancel.setVisible(false);
         cancel.addActionListener(e -> cancelLoad());
         JPanel east = new JPanel(new java.awt.FlowLayout(java.awt.FlowLayout.RIGHT, 6, 0));
+        east.add(controlPanes.routeStatus());
         east.add(progress);
         east.add(cancel);
         JPanel status = new JPanel(new BorderLayout(8, 0));
@@ -650,6 +653,7 @@ public final class MainWindow {
             recordPane.show(null, null);
         }
         seedAndShowDefects(s);
+        controlPanes.campusLoaded(s);
         Runnable then = afterLoad;
         afterLoad = null;
         if (then != null) {
@@ -679,6 +683,7 @@ public final class MainWindow {
             }
             message("facility database: " + FacilityDatabase.redact(d.url()));
             installRecordPane(d);
+            controlPanes.databaseOpened(d, dbWorker);
         }));
     }
 
@@ -815,6 +820,23 @@ public final class MainWindow {
         Themes.switchTo(dark);
     }
 
+    // ------------------------------------------------------------------ map, directions, measure
+
+    /** The Map, Directions and Measure tabs (see {@link ControlPanes}). */
+    private void addControlPanes() {
+        controlPanes = new ControlPanes(jme, () -> scene, () -> arView, () -> {
+            Camera cam = jme.app().getCamera();
+            if (nav != null) {
+                nav.setNavigation(Navigations.create(settings.navigation(), cam, SPEEDS, orbitDistance(cam)));
+            }
+        }, this::message, loadWorker);
+        controlPanes.addTabs(controlTabs);
+    }
+
+    ControlPanes controlPanes() {
+        return controlPanes;
+    }
+
     // ------------------------------------------------------------------ picking
 
     /** A click at canvas pixel (x, y), y down: pick there (render thread), then show the record. */
@@ -847,6 +869,9 @@ public final class MainWindow {
 
     private void picked(PickResult r, String how) {
         EventThread.check();
+        if ("clicked".equals(how) && controlPanes.takePick(r)) {
+            return; // measuring
+        }
         if (r == null || r.elementId() == null) {
             message(how + ": nothing with a record there");
             if (recordPane != null && "clicked".equals(how)) {
@@ -1090,6 +1115,7 @@ public final class MainWindow {
         settings.setBounds(frame.getBounds());
         settings.save();
         statusTimer.stop();
+        controlPanes.dispose();
         ArSession ses = session;
         session = null;
         Thread t = new Thread(() -> {
