@@ -201,6 +201,32 @@ class ControlPanesWindowTest {
                 r.destination(), r.lengthM(), diff);
         assertThat(diff).as("arrow vs way to the next point, degrees").isLessThan(15);
         assertThat(Math.abs(aim[1])).as("the arrow is level").isLessThan(0.05f);
+
+        // walking on along the route (past its next point), the arrow turns to the new next point
+        Vec3 further = r.points().get(Math.min(r.points().size() - 1, r.points().indexOf(p.next()) + 1));
+        Vec3 walked = p.next().plus(further.minus(p.next()).normalized().times(0.5));
+        Vec3 eye2 = new Vec3(walked.x(), walked.y(), walked.z() + 1.5);
+        render(() -> {
+            Camera cam = w.jme().app().getCamera();
+            cam.setLocation(s.site().worldToJme(eye2));
+            cam.lookAt(s.site().worldToJme(new Vec3(c04.x(), c04.y(), eye2.z())), Vector3f.UNIT_Y);
+            return null;
+        });
+        waitFor("the route's progress past its first next point", 10, () -> call(() -> w.controlPanes().directions()
+                .progress().map(q -> !q.next().equals(p.next())).orElse(false)));
+        RouteProgress p2 = call(() -> w.controlPanes().directions().progress().orElseThrow());
+        frames(3);
+        double diff2 = render(() -> {
+            Node arrow = w.controlPanes().routeMarks().arrow();
+            Vector3f dir = arrow.getWorldRotation().mult(Vector3f.UNIT_Z);
+            Vector3f at = arrow.getWorldTranslation();
+            Vector3f next = s.site().worldToJme(p2.next());
+            double a1 = Math.toDegrees(Math.atan2(dir.x, dir.z));
+            double a2 = Math.toDegrees(Math.atan2(next.x - at.x, next.z - at.z));
+            return Math.abs(((a1 - a2) % 360 + 540) % 360 - 180);
+        });
+        assertThat(diff2).as("arrow vs way to the new next point, degrees").isLessThan(15);
+        assertThat(p2.remainingM()).as("remaining after walking on").isLessThan(p.remainingM());
         assertThat(call(() -> w.controlPanes().routeStatus().getText())).contains("South exit stair").contains("left");
         assertThat(call(w::messagesText)).contains("Route to South exit stair");
 
@@ -217,10 +243,15 @@ class ControlPanesWindowTest {
         call(() -> {
             JTabbedPane tabs = WindowGuiTest.find(w.frame().getContentPane(), "controlPane", JTabbedPane.class);
             tabs.setSelectedIndex(tabs.indexOfTab("Map"));
+            w.controlPanes().map().setCentralPoints(true); // follow the user at 0.1 m a pixel
+            for (int i = 0; i < 3; i++) {
+                ((javax.swing.JButton) org.indoorar.app.ui.map.MapPaneLookup.find(w.controlPanes().map(), "mapZoomOut"))
+                        .doClick();
+            }
             return null;
         });
         frames(10);
-        Thread.sleep(500);
+        Thread.sleep(1000);
         Rectangle b = call(() -> w.frame().getBounds());
         BufferedImage img = robot.createScreenCapture(b);
         ImageIO.write(img, "png", WindowGuiTest.SHOTS.resolve("window-route.png").toFile());
