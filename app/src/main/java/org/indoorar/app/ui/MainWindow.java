@@ -58,8 +58,12 @@ import org.indoorar.app.ar.ArSession;
 import org.indoorar.app.ar.ArStats;
 import org.indoorar.app.ar.ArView;
 import org.indoorar.app.ar.CampusScene;
+import org.indoorar.app.ar.UserFigure;
+import org.indoorar.app.ar.UserFigures;
 import org.indoorar.app.campus.Campus;
 import org.indoorar.app.cli.IndoorArCli;
+import org.indoorar.app.ui.presence.Peer;
+import org.indoorar.app.ui.presence.Presence;
 import org.indoorar.app.ui.record.RecordPane;
 import org.indoorar.app.ui.status.TrackingStatus;
 import org.indoorar.app.ui.status.TrackingStatusBar;
@@ -591,6 +595,7 @@ public final class MainWindow {
         app.getStateManager().attach(nav);
         applyViewSettings(s);
         scene = s;
+        installFigures(s);
     }
 
     /** How far ahead an orbit turns: to the ground (the site's height 0) along the view, 5..500 m. */
@@ -679,6 +684,7 @@ public final class MainWindow {
             }
             message("facility database: " + FacilityDatabase.redact(d.url()));
             installRecordPane(d);
+            startPresence(d);
         }));
     }
 
@@ -1092,7 +1098,12 @@ public final class MainWindow {
         statusTimer.stop();
         ArSession ses = session;
         session = null;
+        Presence pr = presence;
+        presence = null;
         Thread t = new Thread(() -> {
+            if (pr != null) {
+                pr.close(); // before the database closes
+            }
             if (ses != null) {
                 ses.close();
             }
@@ -1194,6 +1205,95 @@ public final class MainWindow {
     public CompletableFuture<Pose> cameraPose() {
         CampusScene s = scene;
         return jme.call(() -> CameraConversion.poseOf(jme.app().getCamera(), s.site()));
+    }
+
+    // ------------------------------------------------------------------ several users
+
+    private volatile Presence presence;
+    private volatile UserFigures figures;
+    private volatile List<Peer> others = List.of();
+    private final List<java.util.function.Consumer<List<Peer>>> othersListeners = new ArrayList<>();
+
+    /** Event thread, once the database is open: publishes this window's camera and shows the other users. */
+    private void startPresence(FacilityDatabase d) {
+        EventThread.check();
+        if (quitting || presence != null) {
+            return;
+        }
+        Presence p = Presence.start(d, Presence.defaultName(settings.text("inspector").orElse(null)));
+        p.onOthers(this::othersChanged);
+        p.onError(this::message);
+        presence = p;
+    }
+
+    /** Render thread: the figures of the other users in a (new) scene; they report this camera to the presence. */
+    private void installFigures(CampusScene s) {
+        UserFigures old = figures;
+        if (old != null) {
+            jme.app().getStateManager().detach(old);
+        }
+        UserFigures f = new UserFigures(s.graph(), s.site(), pose -> {
+            Presence p = presence;
+            if (p != null) {
+                p.update(pose);
+            }
+        });
+        f.set(figuresOf(others));
+        jme.app().getStateManager().attach(f);
+        figures = f;
+    }
+
+    private static List<UserFigure> figuresOf(List<Peer> peers) {
+        return peers.stream().map(u -> new UserFigure(u.key(), u.name(), u.world(), u.headingDeg())).toList();
+    }
+
+    /** Event thread: the other users changed (the figures change on the render thread). */
+    private void othersChanged(List<Peer> now) {
+        EventThread.check();
+        List<Peer> before = others;
+        others = now;
+        UserFigures f = figures;
+        if (f != null) {
+            f.set(figuresOf(now));
+        }
+        List<String> came = now.stream().map(Peer::key).filter(k -> before.stream().noneMatch(b -> b.key().equals(k))).toList();
+        List<String> went = before.stream().map(Peer::key).filter(k -> now.stream().noneMatch(b -> b.key().equals(k))).toList();
+        if (!came.isEmpty() || !went.isEmpty()) {
+            List<String> parts = new ArrayList<>();
+            now.stream().filter(u -> came.contains(u.key())).forEach(u -> parts.add(u.name() + " joined"));
+            before.stream().filter(u -> went.contains(u.key())).forEach(u -> parts.add(u.name() + " left"));
+            message(String.join(", ", parts) + ": " + othersText(now.size()));
+        }
+        for (java.util.function.Consumer<List<Peer>> l : othersListeners) {
+            l.accept(now);
+        }
+    }
+
+    static String othersText(int n) {
+        return n == 0 ? "no other users on this database" : n == 1 ? "1 other user on this database"
+                : n + " other users on this database";
+    }
+
+    /** Called on the event thread with the other users whenever they change (e.g. a map's setOthers). */
+    public void addOthersListener(java.util.function.Consumer<List<Peer>> l) {
+        EventThread.check();
+        othersListeners.add(Objects.requireNonNull(l, "listener"));
+        l.accept(others);
+    }
+
+    /** The other users now (immutable, by name). */
+    public List<Peer> others() {
+        return others;
+    }
+
+    /** This window's presence on the database (null before the database is open). */
+    public Presence presence() {
+        return presence;
+    }
+
+    /** The other users' figures in the 3D view (null before a campus is shown). */
+    public UserFigures userFigures() {
+        return figures;
     }
 
     /** The messages shown so far. */
