@@ -32,6 +32,7 @@ import org.slf4j.LoggerFactory;
  *
  * <p>The window hands the camera's pose (T_WC, world) to {@link #update} from any thread, as often
  * as it likes; the presence's worker publishes the newest one at most every {@link #PUBLISH_EVERY}
+ * (a new pose after a quiet spell at once)
  * (a still camera is published again every {@link #HEARTBEAT}, so that it does not go stale), and
  * reads everyone's latest position every {@link #POLL_EVERY}. It drops its own session and users whose
  * latest report is older than {@link #STALE}, and hands the others (an immutable list, by name) to
@@ -69,8 +70,10 @@ public final class Presence implements AutoCloseable {
     private final AtomicBoolean errorReported = new AtomicBoolean();
     private volatile List<Peer> others = List.of();
     private volatile long published;
+    private final long publishEveryNanos;
+    private final AtomicBoolean publishQueued = new AtomicBoolean();
     private Pose lastPublished;
-    private long lastPublishNanos;
+    private volatile long lastPublishNanos = System.nanoTime() - Duration.ofDays(1).toNanos();
 
     private Presence(FacilityDatabase db, String name, String session, Clock clock, Duration publishEvery,
                      Duration pollEvery, Duration stale, Executor listenerThread) {
@@ -81,12 +84,15 @@ public final class Presence implements AutoCloseable {
         this.key = this.name + SEPARATOR + session;
         this.clock = Objects.requireNonNull(clock, "clock");
         this.stale = Objects.requireNonNull(stale, "stale");
+        this.publishEveryNanos = publishEvery.toNanos();
         worker = Executors.newSingleThreadScheduledExecutor(r -> {
             Thread t = new Thread(r, "indoorar-presence");
             t.setDaemon(true);
             return t;
         });
-        worker.scheduleWithFixedDelay(this::publish, 0, publishEvery.toMillis(), TimeUnit.MILLISECONDS);
+        // ticks finer than the publishing rate, so that a report is not a whole period late; publish() keeps the rate
+        long tick = Math.max(1, Math.min(50, publishEvery.toMillis()));
+        worker.scheduleWithFixedDelay(this::publish, 0, tick, TimeUnit.MILLISECONDS);
         worker.scheduleWithFixedDelay(this::poll, 0, pollEvery.toMillis(), TimeUnit.MILLISECONDS);
     }
 
@@ -150,7 +156,16 @@ public final class Presence implements AutoCloseable {
     /** The camera's pose now (T_WC, world); any thread, as often as wanted; null is ignored. */
     public void update(Pose cameraPose) {
         if (cameraPose != null && cameraPose.position().isFinite()) {
-            pending.set(cameraPose);
+            Pose before = pending.getAndSet(cameraPose);
+            // a new pose long enough after the last report goes out now, not at the next tick
+            if (!cameraPose.equals(before) && System.nanoTime() - lastPublishNanos >= publishEveryNanos
+                    && !closed.get() && publishQueued.compareAndSet(false, true)) {
+                try {
+                    worker.execute(this::publish);
+                } catch (java.util.concurrent.RejectedExecutionException e) {
+                    // closing
+                }
+            }
         }
     }
 
@@ -178,10 +193,12 @@ public final class Presence implements AutoCloseable {
         if (closed.get()) {
             return;
         }
+        publishQueued.set(false);
         try {
             Pose p = pending.get();
             long now = System.nanoTime();
-            if (p == null || (p.equals(lastPublished) && now - lastPublishNanos < HEARTBEAT.toNanos())) {
+            if (p == null || (p.equals(lastPublished) && now - lastPublishNanos < HEARTBEAT.toNanos())
+                    || now - lastPublishNanos < publishEveryNanos) {
                 return;
             }
             db.recordPositions(List.of(new LivePosition(key, OffsetDateTime.now(clock).withOffsetSameInstant(ZoneOffset.UTC), p)));

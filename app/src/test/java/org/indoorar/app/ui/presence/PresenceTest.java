@@ -91,6 +91,10 @@ class PresenceTest {
                 pa.update(new Pose(new Vec3(300_001, 5_000_002, 100), Quat.IDENTITY));
                 waitUntil(() -> !pb.others().isEmpty(), 3000);
                 assertThat(pb.others()).extracting(Peer::name).containsExactly("Al");
+                for (int i = 0; i < 10; i++) { // walking: a report at most 250 ms before the window closes
+                    pa.update(new Pose(new Vec3(300_001 + 0.1 * i, 5_000_002, 100), Quat.IDENTITY));
+                    Thread.sleep(50);
+                }
                 long published = pa.published();
                 pa.close();
                 long stopped = System.nanoTime();
@@ -99,8 +103,9 @@ class PresenceTest {
                 waitUntil(() -> pb.others().isEmpty(), 5000);
                 double goneS = (System.nanoTime() - stopped) / 1e9;
                 assertThat(pb.others()).isEmpty();
-                // gone after the stale time (from its last report, at most 2 s heartbeat before), not before it
-                assertThat(goneS).isGreaterThan(stale.toMillis() / 1000.0 - Presence.HEARTBEAT.toMillis() / 1000.0 - 0.3);
+                // gone once its last report (at most 250 ms before the close) is older than the stale time, not before
+                System.out.printf("presence: gone %.3f s after the close (stale after %.1f s)%n", goneS, stale.toMillis() / 1000.0);
+                assertThat(goneS).isBetween(stale.toMillis() / 1000.0 - 0.3, stale.toMillis() / 1000.0 + 1.0);
             } finally {
                 pa.close();
                 pb.close();
@@ -126,7 +131,7 @@ class PresenceTest {
                     assertThat(pb.others()).extracting(Peer::name).containsExactly("Al");
                     Thread.sleep(100);
                 }
-                assertThat(pa.published()).as("not every frame: heartbeats").isBetween(2L, 6L);
+                assertThat(pa.published()).as("not every frame: heartbeats").isBetween(2L, 4L);
             }
         }
     }
