@@ -20,7 +20,13 @@ import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** Two real windows in one JVM on one database file: each shows the other, named, where its camera is. */
+/**
+ * Two real windows in one JVM on one database file: each shows the other, named, where its camera is.
+ *
+ * <p>Only with {@code -Dindoorar.twoWindows=true}: two jME canvases in one JVM under Mesa's software
+ * renderer have once crashed the JVM in glBindBuffer (native code, the render thread) while the
+ * second window loaded, which would take the whole test run with it; it passed in its other runs.
+ */
 class TwoWindowsGuiTest {
 
     static final Path CAMPUS = Path.of("..", "data", "sample", "campus").toAbsolutePath().normalize();
@@ -30,6 +36,7 @@ class TwoWindowsGuiTest {
 
     @Test
     void twoWindowsOnOneDatabaseSeeEachOther() throws Exception {
+        Assumptions.assumeTrue(Boolean.getBoolean("indoorar.twoWindows"), "two windows in one JVM: -Dindoorar.twoWindows=true");
         String display = System.getenv("DISPLAY");
         if (GraphicsEnvironment.isHeadless() || display == null || display.isBlank()) {
             skipOrFail("no display (run under xvfb-run)");
