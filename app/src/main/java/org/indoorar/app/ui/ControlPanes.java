@@ -92,6 +92,7 @@ final class ControlPanes {
                 }
             });
         });
+        measure.setPicking(false); // a click opens the element's record until the inspector turns Measure on
         measure.onPickingChanged(on -> message.accept(on
                 ? "measuring: click points in the 3D view (their records are not opened meanwhile)"
                 : "measuring off: a click opens the element's record again"));

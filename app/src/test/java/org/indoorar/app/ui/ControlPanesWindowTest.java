@@ -138,6 +138,8 @@ class ControlPanesWindowTest {
             return t;
         });
         assertThat(titles).contains("Tracking", "View", "Record", "Map", "Directions", "Measure");
+        assertThat(call(() -> w.controlPanes().measure().isPicking()))
+                .as("Measure off at the start: a click opens the element's record").isFalse();
     }
 
     /** The corridor 0.16 m past node C05 toward C06, at eye height (1.5 m over the floor). */
@@ -268,6 +270,12 @@ class ControlPanesWindowTest {
         });
         waitFor("the map drawn", 20, () -> call(() -> w.controlPanes().map().view() != null
                 && w.controlPanes().map().isRendered()));
+        call(() -> {
+            w.controlPanes().map().setFollow(false); // the map stays where it is while the mouse clicks
+            return null;
+        });
+        Thread.sleep(500);
+        waitFor("the map drawn again", 20, () -> call(() -> w.controlPanes().map().isRendered()));
         Pose before = w.cameraPose().get(10, TimeUnit.SECONDS);
         Vec3 target = nodes.get("EV5-N-C09");
         Point on = call(() -> {
@@ -276,6 +284,7 @@ class ControlPanesWindowTest {
             return new Point(c.x + (int) Math.round(px.x), c.y + (int) Math.round(px.y));
         });
         robot.mouseMove(on.x, on.y);
+        robot.delay(200);
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         waitFor("the VR camera over the clicked point", 10, () -> {
