@@ -4,7 +4,7 @@ import java.awt.geom.Path2D;
 import java.util.Locale;
 
 /**
- * The geometry of a map's scale bar and north needle, shared by the printed map ({@link MapRenderer})
+ * The geometry of a map's scale bar, north needle and user's heading arrow, shared by the printed map ({@link MapRenderer})
  * and the window's map pane, which draw them each in their own colours and sizes.
  */
 public final class MapDecorations {
@@ -52,6 +52,26 @@ public final class MapDecorations {
         south.lineTo(cx + dy * halfWidth, cy - dx * halfWidth);
         south.closePath();
         return new Needle(north, south, dx, dy);
+    }
+
+    /**
+     * A user's heading arrow at ({@code x}, {@code y}) in screen pixels: a triangle from the tip,
+     * {@code length} ahead along the heading, back to a base {@code back} ahead of the point and
+     * {@code halfWidth} to each side.
+     *
+     * @param headingDeg degrees clockwise from north (the view's rotation is taken off)
+     */
+    public static Path2D.Double headingArrow(MapView view, double x, double y, double headingDeg, double length,
+                                             double halfWidth, double back) {
+        double a = Math.toRadians(headingDeg - view.rotationDeg());
+        double dx = Math.sin(a);
+        double dy = -Math.cos(a);
+        Path2D.Double arrow = new Path2D.Double();
+        arrow.moveTo(x + dx * length, y + dy * length);
+        arrow.lineTo(x + dx * back - dy * halfWidth, y + dy * back + dx * halfWidth);
+        arrow.lineTo(x + dx * back + dy * halfWidth, y + dy * back - dx * halfWidth);
+        arrow.closePath();
+        return arrow;
     }
 
     /** The unit screen direction (x right, y down) of the view's north. */

@@ -278,17 +278,7 @@ public final class MapRenderer {
         double x = p.sx(u.x(), u.y());
         double y = p.sy(u.x(), u.y());
         if (Double.isFinite(u.headingDeg())) {
-            double a = Math.toRadians(u.headingDeg() - p.v.rotationDeg());
-            double dx = Math.sin(a);
-            double dy = -Math.cos(a);
-            double len = 30;
-            double w = 10;
-            double back = 4;
-            Path2D.Double arrow = new Path2D.Double();
-            arrow.moveTo(x + dx * len, y + dy * len);
-            arrow.lineTo(x + dx * back - dy * w, y + dy * back + dx * w);
-            arrow.lineTo(x + dx * back + dy * w, y + dy * back - dx * w);
-            arrow.closePath();
+            Path2D.Double arrow = MapDecorations.headingArrow(p.v, x, y, u.headingDeg(), 30, 10, 4);
             g.setColor(MapScene.USER);
             g.fill(arrow);
             g.setColor(Color.WHITE);

@@ -975,17 +975,7 @@ public final class MapPane extends JPanel {
         g.setColor(new Color(0x10, 0x60, 0xE0, 40));
         g.fill(new Ellipse2D.Double(x - 22, y - 22, 44, 44));
         if (Double.isFinite(headingDeg)) {
-            double a = Math.toRadians(headingDeg - v.rotationDeg());
-            double dx = Math.sin(a);
-            double dy = -Math.cos(a);
-            double len = 26;
-            double w = 9;
-            double back = 3;
-            Path2D.Double arrow = new Path2D.Double();
-            arrow.moveTo(x + dx * len, y + dy * len);
-            arrow.lineTo(x + dx * back - dy * w, y + dy * back + dx * w);
-            arrow.lineTo(x + dx * back + dy * w, y + dy * back - dx * w);
-            arrow.closePath();
+            Path2D.Double arrow = MapDecorations.headingArrow(v, x, y, headingDeg, 26, 9, 3);
             g.setColor(MapScene.USER);
             g.fill(arrow);
             g.setColor(Color.WHITE);
